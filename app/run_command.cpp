@@ -125,6 +125,11 @@ nlohmann::json WriteRun(const Scenario& s, const std::vector<SolverOutcome>& out
   j["tolerances"] = {{"position_m", s.ik.position_tolerance_m}, {"rotation_rad", s.ik.rotation_tolerance_rad}};
   j["initial_joints_urdf"] = std::vector<double>(s.initial_joints.data(), s.initial_joints.data() + s.initial_joints.size());
   j["machine"] = machine;
+  // The robot as loaded, so that results can be re-read with the same model (srsplan report).
+  j["robot"] = {{"urdf", fs::absolute(s.robot.urdf).lexically_normal().string()},
+                {"base_link", s.model->base_link()},
+                {"tip_link", s.model->tip_link()},
+                {"package_path", s.robot.package_path}};
   nlohmann::json names = nlohmann::json::object();
   for (const auto& e : s.solvers) names[e.label] = e.config.name;
   j["solver_names"] = names;
