@@ -2,7 +2,6 @@
 add_library(srsplan_app_core STATIC
   atomic_file.cpp
   machine_info.cpp
-  solver_registry.cpp
   bench_ik_command.cpp
   robot_args.cpp
   scenario_loader.cpp

@@ -11,7 +11,7 @@
 
 #include "app/atomic_file.h"
 #include "app/machine_info.h"
-#include "app/solver_registry.h"
+#include "ik/solver_registry.h"
 #include "bench/ik_benchmark.h"
 #include "ik/srs_solver.h"
 

@@ -306,7 +306,7 @@ SolverEntry ParseSolver(const Doc& doc, const std::string& label, const YAML::No
   entry.label = label;
   const YAML::Node opts = options.IsDefined() && !options.IsNull() ? options : YAML::Node(YAML::NodeType::Map);
   if (!opts.IsMap()) doc.Fail(field, "expected a map of solver options ({} for the defaults), got " + Describe(opts));
-  const auto available = AvailableSolvers();
+  const auto available = SolverNames();
   std::string name = label;
   std::string name_field = field;
   if (Has(opts, "solver")) {
@@ -405,7 +405,7 @@ std::vector<SolverEntry> Solvers(const Doc& doc, const YAML::Node& node, const R
   std::vector<SolverEntry> chosen;
   std::vector<std::string> labels;
   for (const auto& e : all) labels.push_back(e.label);
-  const auto available = AvailableSolvers();
+  const auto available = SolverNames();
   for (const auto& name : selection) {
     auto it = std::find_if(all.begin(), all.end(), [&](const SolverEntry& e) { return e.label == name; });
     if (it != all.end()) {

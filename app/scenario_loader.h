@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 #include "app/robot_args.h"
-#include "app/solver_registry.h"
+#include "ik/solver_registry.h"
 #include "ik/ik_solver.h"
 #include "ik/robot_model.h"
 #include "planner/cartesian_task.h"

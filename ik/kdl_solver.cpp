@@ -2,6 +2,7 @@
 #include "ik/kdl_solver.h"
 
 #include "ik/kdl_chain_internal.h"
+#include "ik/solver_registry.h"
 
 #include <chrono>
 #include <optional>
@@ -84,6 +85,8 @@ KdlSolver::KdlSolver(const RobotModel& model, KdlSolverOptions options) : model_
 }
 
 KdlSolver::~KdlSolver() = default;
+
+std::string KdlSolver::name() const { return KdlSolverName(); }
 
 std::unique_ptr<IkWorkspace> KdlSolver::MakeWorkspace() const {
   return std::make_unique<KdlWorkspace>(chain_->chain, chain_->q_min, chain_->q_max, options_.max_iterations,

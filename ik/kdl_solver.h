@@ -26,7 +26,8 @@ class KdlSolver final : public IkSolver {
   explicit KdlSolver(const RobotModel& model, KdlSolverOptions options = {});
   ~KdlSolver() override;
 
-  std::string name() const override { return "kdl"; }
+  /** The registered name (ik/solver_registry.h): "kdl". */
+  std::string name() const override;
   const RobotModel& model() const override { return model_; }
   std::unique_ptr<IkWorkspace> MakeWorkspace() const override;
   using IkSolver::Solve;

@@ -26,6 +26,7 @@
 #include <nlopt.hpp>
 
 #include "ik/kinematics.h"
+#include "ik/solver_registry.h"
 
 namespace srsplan {
 
@@ -473,10 +474,7 @@ TracIkSolver::TracIkSolver(const RobotModel& model, TracIkOptions options) : mod
 
 TracIkSolver::~TracIkSolver() = default;
 
-std::string TracIkSolver::name() const {
-  if (options_.solve_type == TracIkSolveType::kSpeed) return "tracik";
-  return std::string("tracik_") + to_string(options_.solve_type);
-}
+std::string TracIkSolver::name() const { return TracIkSolverName(options_.solve_type); }
 
 std::unique_ptr<TracIkWorkspace> TracIkSolver::MakeTracIkWorkspace() const {
   return std::unique_ptr<TracIkWorkspace>(new TracIkWorkspace(std::make_unique<TracIkWorkspace::Impl>(*this, *data_)));

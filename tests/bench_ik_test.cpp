@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/solver_registry.h"
+#include "ik/solver_registry.h"
 #include "ik/kdl_solver.h"
 #include "ik/kinematics.h"
 #include "tests/test_support.h"
@@ -324,9 +324,9 @@ TEST(SolverRegistry, EveryAvailableNameMakesThatSolver) {
   Eigen::VectorXd q(7);
   q << 0.4, 0.7, -0.2, -1.1, 0.3, 0.8, -0.5;
   const Eigen::Isometry3d X = ForwardKinematics(model, q);
-  for (const std::string& name : app::AvailableSolvers()) {
+  for (const std::string& name : SolverNames()) {
     SCOPED_TRACE(name);
-    const auto solver = app::MakeSolver(name, model);
+    const auto solver = MakeSolver(name, model);
     EXPECT_EQ(solver->name(), name);
     IkOptions options;
     options.position_tolerance_m = options.rotation_tolerance_rad = 1e-5;
@@ -335,7 +335,7 @@ TEST(SolverRegistry, EveryAvailableNameMakesThatSolver) {
     ASSERT_TRUE(r.solved()) << r.reason;
     EXPECT_LE(ComputePoseError(ForwardKinematics(model, r.q), X).position_m, 2e-5);
   }
-  EXPECT_THROW(app::MakeSolver("ikfast", model), std::invalid_argument);
+  EXPECT_THROW(MakeSolver("ikfast", model), std::invalid_argument);
 }
 
 }  // namespace
