@@ -6,7 +6,8 @@
 #include "ik/kdl_solver.h"
 #include "ik/kinematics.h"
 #include "ik/srs_solver.h"
-#include "ik/srs_solver_internal.h"
+#include "ik/srs_map_g_internal.h"
+#include "ik/srs_map_h_internal.h"
 #include "ik/trac_ik_solver.h"
 
 namespace {
@@ -155,7 +156,7 @@ void BM_SrsMapG(benchmark::State& state) {
   for (auto _ : state) {
     const std::size_t i = k++ % in.P_nt.size();
     benchmark::DoNotOptimize(srsplan::internal::MapG(solver.structure(), gp, h[i].P3, h[i].P4, in.R_des[i],
-                                                     in.P_des[i], theta_init, candidates, 64));
+                                                     in.P_des[i], theta_init, nullptr, candidates, 64));
   }
 }
 BENCHMARK(BM_SrsMapG);

@@ -9,7 +9,11 @@ add_library(srsplan_ik
   ik_solver.cpp
   kdl_chain.cpp
   kdl_solver.cpp
+  srs_map_h.cpp
+  srs_map_g.cpp
+  srs_coupled_sum.cpp
   srs_solver.cpp
+  solver_registry.cpp
   trac_ik_solver.cpp
 )
 add_library(srsplan::ik ALIAS srsplan_ik)

@@ -27,10 +27,18 @@ struct SrsSolverOptions {
    *  taken in closed form (the same point the iteration converges to, with no eps_tol-sized residue,
    *  so repeated paths do not drift by the stopping error). */
   bool exact_fixed_point{false};
-  /** Iteration cap of h (IkOptions::max_iterations overrides it). */
-  int max_iterations{100000};
+  /** Iteration cap of h (IkOptions::max_iterations overrides it); unset = derived from the arm and eps_tol
+   *  (internal::DefaultHIterationCap: 4 times the most iterations the paper's rule needs near a straight
+   *  elbow, 409,760 on the iiwa 14 at eps_tol = 1e-6). */
+  std::optional<int> max_iterations;
   /** Threshold below which |theta_i| (i = 2, 4, 6) counts as zero in the case split of Section 2.2. */
   double zero_angle_rad{1e-9};
+  /** Beyond the paper: g also tries every 2 pi shift of a coupled sum of roll joints (Eqs. 22-37) that
+   *  fits the joints' range, not only the principal value |sum| <= pi the paper uses. The nearest
+   *  candidate to Theta_init (Eq. 41) may then be a shifted one: from Theta_init = q = (0.2, 0.5, 2.5, 0,
+   *  2.5, 0, 2.5) it returns q itself, where the principal value gives theta_3 = theta_5 = theta_7 =
+   *  0.406. */
+  bool coupled_sum_2pi_shifts{true};
   /** Use the closed-form solution of the coupled problems of Eqs. (22)-(37) (a projection onto
    *  sum(theta) = s inside the box of limits, the same minimiser as SLSQP) instead of NLopt's SLSQP. */
   bool closed_form_degenerate{false};
@@ -40,6 +48,13 @@ struct SrsSolverOptions {
    *  fixed point from q0, then from each of these initial states (exact fixed point too). The answer still
    *  depends on the target alone. Empty = no fallback. */
   std::vector<Eigen::VectorXd> fallback_q0;
+};
+
+/** Where the first mapping h starts (Section 2.1, remark (1)): the elbow P3 and the wrist P4 in the model's
+ *  base frame. The paper takes them from FK(q0). */
+struct SrsInitialState {
+  Eigen::Vector3d elbow_B{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d wrist_B{Eigen::Vector3d::Zero()};
 };
 
 /** Counters of the last solve, for profiling (where the time goes). */
@@ -63,8 +78,8 @@ class SrsSolver final : public IkSolver {
   explicit SrsSolver(const RobotModel& model, SrsSolverOptions options = {});
   ~SrsSolver() override;
 
-  /** "srs" (the paper's stopping rule), with "_exact" for the exact fixed point and "_fallback" when
-   *  fallback initial states are set. */
+  /** The registered name of this configuration (ik/solver_registry.h): "srs" (the paper's stopping
+   *  rule), "srs_exact" (exact fixed point), "srs_fallback", "srs_exact_fallback". */
   std::string name() const override;
   const RobotModel& model() const override { return model_; }
   const SrsStructure& structure() const { return srs_; }
@@ -73,6 +88,34 @@ class SrsSolver final : public IkSolver {
   using IkSolver::Solve;
   void Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const Eigen::VectorXd>& theta_init,
              const IkOptions& options, IkWorkspace& workspace, IkResult* result) const override;
+
+  /**
+   * Solves from this call's initial state instead of the configured q0 and without the fallback (for a
+   * projection that must stay near its input: pass the input's own state, InitialStateFromJoints(x), and
+   * theta_init = x, and h keeps x's elbow swivel while g keeps x's branch). Allocation-free.
+   */
+  void SolveFrom(const SrsInitialState& start, const Eigen::Isometry3d& X_BT,
+                 const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
+                 IkWorkspace& workspace, IkResult* result) const;
+
+  /** h's initial state of q0 (URDF convention): its elbow and wrist by FK. Allocation-free. */
+  SrsInitialState InitialStateFromJoints(const Eigen::Ref<const Eigen::VectorXd>& q0) const;
+
+  /**
+   * The swivel angle of configuration q (rad, in (-pi, pi]): the angle of its elbow about the axis from
+   * the shoulder P2 to the wrist P4, measured from the plane that holds that axis and the arm's base axis
+   * (joint 1's axis; from the plane with the canonical x axis when the shoulder-wrist axis is within
+   * 1e-6 rad of joint 1's), positive by the right hand about the shoulder-wrist axis.
+   */
+  double SwivelAngle(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+  /**
+   * The initial state for target X_BT whose elbow lies at `swivel_rad` (as SwivelAngle measures it)
+   * on the circle the elbow can reach with the wrist on the target's wrist point: from it h starts at
+   * its own limit point when no joint limit acts. A target out of reach gives the nearest state on the
+   * shoulder-wrist line.
+   */
+  SrsInitialState InitialStateFromSwivel(const Eigen::Isometry3d& X_BT, double swivel_rad) const;
 
   /** The joint positions of the last solve in the base frame: P1 (base), P2 (shoulder), P3 (elbow),
    *  P4 (wrist), P5 (end point on axis 7). */
@@ -87,9 +130,13 @@ class SrsSolver final : public IkSolver {
     Eigen::Vector3d P3, P4;  // initial elbow and wrist in C
     bool exact{false};       // take h to its exact fixed point
   };
+  void SolveStarts(const Start* starts, int n_starts, const Eigen::Isometry3d& X_BT,
+                   const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
+                   IkWorkspace& workspace, IkResult* result) const;
   const RobotModel& model_;
   SrsSolverOptions options_;
   SrsStructure srs_;
+  PaperJointLimits limits_;
   Eigen::Isometry3d X_CB_, X_T7_;
   std::vector<Start> starts_;
 };

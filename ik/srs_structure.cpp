@@ -1,5 +1,6 @@
 #include "ik/srs_structure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -108,6 +109,32 @@ Eigen::Isometry3d PaperForwardKinematicsDh(const SrsStructure& srs, const Eigen:
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 7; ++i) X = X * DhTransform(theta[i], d[i], kAlpha[i]);
   return X;
+}
+
+WristRange WristDistanceRange(double l2, double l3, double elbow_bend_max_rad) {
+  WristRange r;
+  r.max_m = l2 + l3;
+  r.min_m = std::sqrt(std::max(0.0, l2 * l2 + l3 * l3 + 2 * l2 * l3 * std::cos(elbow_bend_max_rad)));
+  return r;
+}
+
+PaperJointLimits PaperLimits(const SrsStructure& srs, const RobotModel& model) {
+  PaperJointLimits limits;
+  for (int i = 0; i < 7; ++i) {
+    const double a = srs.sign[static_cast<std::size_t>(i)] * model.lower_limits()[i];
+    const double b = srs.sign[static_cast<std::size_t>(i)] * model.upper_limits()[i];
+    limits.lower[i] = std::min(a, b);
+    limits.upper[i] = std::max(a, b);
+  }
+  for (int b = 0; b < 3; ++b) {
+    limits.bend_max[static_cast<std::size_t>(b)] =
+        std::min(M_PI, std::max(-limits.lower[2 * b + 1], limits.upper[2 * b + 1]));
+  }
+  return limits;
+}
+
+WristRange WristDistanceRange(const SrsStructure& srs, const RobotModel& model) {
+  return WristDistanceRange(srs.l2, srs.l3, PaperLimits(srs, model).bend_max[1]);
 }
 
 SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {

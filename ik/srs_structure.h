@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include <Eigen/Geometry>
 
@@ -46,6 +47,27 @@ struct SrsStructure {
  * have seven revolute joints.
  */
 SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m = 1e-4);
+
+/** Joint limits in the paper's convention (theta_i = sign_i q_i swaps and negates the URDF limits where
+ *  sign_i = -1) and the largest |theta| each bend joint 2, 4, 6 allows (at most pi). */
+struct PaperJointLimits {
+  Eigen::Matrix<double, 7, 1> lower{Eigen::Matrix<double, 7, 1>::Zero()};
+  Eigen::Matrix<double, 7, 1> upper{Eigen::Matrix<double, 7, 1>::Zero()};
+  std::array<double, 3> bend_max{{M_PI, M_PI, M_PI}};
+};
+PaperJointLimits PaperLimits(const SrsStructure& srs, const RobotModel& model);
+
+/** Range of the shoulder-wrist distance |P4 - P2| an SRS arm spans (m): l2 + l3 with the elbow straight,
+ *  down to sqrt(l2^2 + l3^2 + 2 l2 l3 cos(elbow_bend_max_rad)) with the elbow bent to its limit (law of
+ *  cosines). A wrist point outside it is out of reach whatever the other joints do. */
+struct WristRange {
+  double min_m{0.0};
+  double max_m{0.0};
+};
+WristRange WristDistanceRange(double l2, double l3, double elbow_bend_max_rad);
+
+/** The same for a model: the largest |theta_4| its elbow joint allows (PaperLimits). */
+WristRange WristDistanceRange(const SrsStructure& srs, const RobotModel& model);
 
 /** Pose of frame 7 in C from the paper's DH (Table I, A_1 ... A_7, Eq. 38) at paper angles theta, in the
  *  factored form Rz Ry Rz Ry Rz Ry Rz that the DH parameters reduce to. */

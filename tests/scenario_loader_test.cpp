@@ -76,7 +76,7 @@ TEST_F(LoaderTest, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(srs.epsilon_tol_m, 1e-6);
   EXPECT_EQ(srs.fixed_point_tol_m, 0.0);
   EXPECT_FALSE(srs.exact_fixed_point);
-  EXPECT_EQ(srs.max_iterations, 100000);
+  EXPECT_FALSE(srs.max_iterations);  // derived from the arm and eps_tol
   EXPECT_TRUE(srs.fallback_q0.empty());
   for (bool omit : srs.omit_from_distance) EXPECT_FALSE(omit);
 

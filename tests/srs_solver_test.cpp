@@ -9,7 +9,8 @@
 #include "tests/test_support.h"
 
 #include "ik/kinematics.h"
-#include "ik/srs_solver_internal.h"
+#include "ik/srs_map_g_internal.h"
+#include "ik/srs_map_h_internal.h"
 
 namespace srsplan {
 namespace {
@@ -213,6 +214,7 @@ TEST(SrsSolverCases, ClosedFormOfTheCoupledProblemsAgreesWithSlsqp) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double lo[4] = {-2.967, -2.967, -2.967, -3.054};
   const double hi[4] = {2.967, 2.967, 2.967, 3.054};
+  internal::CoupledSumSlsqp slsqp;
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 2 + trial % 3;
     double t[4], x_cf[4], x_sq[4];
@@ -224,7 +226,7 @@ TEST(SrsSolverCases, ClosedFormOfTheCoupledProblemsAgreesWithSlsqp) {
     }
     const double sum = 0.5 * (range_lo + range_hi) + 0.95 * 0.5 * (range_hi - range_lo) * u(rng);
     const double r_cf = internal::SolveSumQpClosedForm(n, t, lo, hi, sum, x_cf);
-    const double r_sq = internal::SolveSumQpSlsqp(n, t, lo, hi, sum, x_sq);
+    const double r_sq = slsqp.Solve(n, t, lo, hi, sum, x_sq);
     ASSERT_LE(r_cf, 1e-12);
     ASSERT_LE(r_sq, 1e-9);
     for (int j = 0; j < n; ++j) EXPECT_NEAR(x_cf[j], x_sq[j], 1e-6) << "trial " << trial << " joint " << j;
@@ -383,7 +385,7 @@ TEST(SrsSolverOptions, OmittedJointsLeaveTheDistanceOfEq41) {
     Vec7 candidates[64];
     const Eigen::Vector3d P3 = srs.X_BC.inverse() * P[2], P4 = srs.X_BC.inverse() * P[3];
     const internal::GResult g =
-        internal::MapG(srs, gp, P3, P4, X_C7.linear(), X_C7.translation(), theta_init, candidates, 64);
+        internal::MapG(srs, gp, P3, P4, X_C7.linear(), X_C7.translation(), theta_init, nullptr, candidates, 64);
     ASSERT_TRUE(g.found);
     double best = 1e300;
     for (int c = 0; c < g.candidates; ++c) {

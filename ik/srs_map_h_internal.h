@@ -1,13 +1,12 @@
 #pragma once
-// Internals of the SRS IK, exposed for tests only.
+// The first mapping h of the SRS IK (paper Section 2.1, Eqs. 6-7), in the canonical frame C of
+// SrsStructure. Internal: used by SrsSolver, its tests and micro-benchmarks.
 
 #include <Eigen/Geometry>
 
 #include "ik/srs_structure.h"
 
 namespace srsplan::internal {
-
-constexpr int kMaxGroup = 4;
 
 enum class HStatus {
   kConverged,
@@ -39,38 +38,22 @@ struct HResult {
 HResult MapH(const HParams& p, const Eigen::Vector3d& P_nt, const Eigen::Vector3d& l4_hat,
              const Eigen::Vector3d& P3_start, const Eigen::Vector3d& P4_start);
 
-struct GParams {
-  double eps1{1e-3};
-  double zero_angle_rad{1e-9};
-  double epsilon_tol{1e-6};
-  bool use_slsqp{true};
-  /** Limits in the paper's convention. */
-  double lo[7]{}, hi[7]{};
-  bool omit[7]{};
-};
-
-struct GResult {
-  bool found{false};
-  Eigen::Matrix<double, 7, 1> theta{Eigen::Matrix<double, 7, 1>::Zero()};
-  int case_number{0};
-  int candidates{0};
-  int accepted{0};
-  int slsqp_calls{0};  ///< coupled problems solved
-  int slsqp_runs{0};   ///< of which by NLopt's SLSQP
-};
-
-/** The second mapping g (Eqs. 11-41): joint positions and R_des to Theta_des (paper convention). */
-GResult MapG(const SrsStructure& srs, const GParams& p, const Eigen::Vector3d& P3, const Eigen::Vector3d& P4,
-             const Eigen::Matrix3d& R_des, const Eigen::Vector3d& P_des,
-             const Eigen::Matrix<double, 7, 1>& theta_init, Eigen::Matrix<double, 7, 1>* candidates,
-             int max_candidates);
-
-/** min sum (x_j - t_j)^2 s.t. sum x_j = sum, lo <= x <= hi; returns |sum x - sum| (0 when feasible). */
-double SolveSumQpClosedForm(int n, const double* t, const double* lo, const double* hi, double sum, double* x);
-double SolveSumQpSlsqp(int n, const double* t, const double* lo, const double* hi, double sum, double* x);
-
 /** Elbow (frame 3 origin) and wrist (frame 5 origin) in C at paper angles theta. */
 void ElbowAndWrist(const SrsStructure& srs, const Eigen::Matrix<double, 7, 1>& theta, Eigen::Vector3d* P3,
                    Eigen::Vector3d* P4);
+
+/**
+ * Iteration cap of h for the paper's stopping rule (||P4'' - P_nt|| <= eps_tol) derived from the arm:
+ * near a straight elbow the iteration contracts like cos^2(theta_4) per step while the error it must
+ * remove shrinks like the stretch deficit l2 l3 theta_4^2 / (2 (l2 + l3)), so the number of iterations
+ * the rule needs peaks at about kHIterationsPerBound * l2 l3 / (2 (l2 + l3) eps_tol) (measured on the
+ * iiwa in tests/srs_map_h_test.cpp). The cap is kHCapMargin times that peak, at least 1000.
+ */
+int DefaultHIterationCap(double l2, double l3, double epsilon_tol_m);
+
+/** The peak of the iterations the paper's rule needs, in units of l2 l3 / (2 (l2 + l3) eps_tol). */
+constexpr double kHIterationsPerBound = 1.0;
+/** Margin of DefaultHIterationCap over that peak. */
+constexpr double kHCapMargin = 4.0;
 
 }  // namespace srsplan::internal
