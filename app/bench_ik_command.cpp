@@ -62,7 +62,8 @@ int RunBenchIk(const BenchIkArgs& args) {
     std::map<int, long> cases;
   };
   std::map<std::string, SrsProfile> profiles;
-  config.observe = [&profiles](const IkSolver& solver, const IkWorkspace& ws, const IkResult&) {
+  config.observe = [&profiles](const IkSolver& solver, const IkWorkspace& ws, const Eigen::Isometry3d&,
+                                   const IkResult&) {
     if (!dynamic_cast<const SrsSolver*>(&solver)) return;
     const SrsSolveStats& st = SrsSolver::Stats(ws);
     SrsProfile& p = profiles[solver.name()];

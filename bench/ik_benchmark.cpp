@@ -6,32 +6,15 @@
 #include <map>
 #include <random>
 
+#include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
+#include "planner/statistics.h"
 
 namespace srsplan {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double SampleRangeLow(const Joint& j) { return std::isfinite(j.lower_rad) ? j.lower_rad : -M_PI; }
-double SampleRangeHigh(const Joint& j) { return std::isfinite(j.upper_rad) ? j.upper_rad : M_PI; }
-
-Eigen::VectorXd UniformInLimits(const RobotModel& model, std::mt19937_64& rng) {
-  Eigen::VectorXd q(model.num_joints());
-  for (int i = 0; i < model.num_joints(); ++i) {
-    std::uniform_real_distribution<double> d(SampleRangeLow(model.joint(i)), SampleRangeHigh(model.joint(i)));
-    q[i] = d(rng);
-  }
-  return q;
-}
-
-double Percentile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) return 0.0;
-  const double rank = p * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(rank));
-  const auto hi = std::min(sorted.size() - 1, lo + 1);
-  return sorted[lo] + (rank - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
 
 }  // namespace
 
@@ -53,14 +36,13 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
   std::vector<Eigen::VectorXd> seeds;
   targets.reserve(static_cast<std::size_t>(config.samples));
   seeds.reserve(static_cast<std::size_t>(config.samples));
-  Eigen::VectorXd mid(n);
-  for (int i = 0; i < n; ++i) mid[i] = 0.5 * (SampleRangeLow(model.joint(i)) + SampleRangeHigh(model.joint(i)));
+  const Eigen::VectorXd mid = MidRangeJoints(model);
   for (int s = 0; s < config.samples; ++s) {
-    targets.push_back(ForwardKinematics(model, UniformInLimits(model, target_rng)));
+    targets.push_back(ForwardKinematics(model, SampleJointsUniform(model, target_rng)));
     switch (config.seed_policy) {
       case SeedPolicy::kZeros: seeds.push_back(Eigen::VectorXd::Zero(n)); break;
       case SeedPolicy::kMid: seeds.push_back(mid); break;
-      case SeedPolicy::kRandom: seeds.push_back(UniformInLimits(model, seed_rng)); break;
+      case SeedPolicy::kRandom: seeds.push_back(SampleJointsUniform(model, seed_rng)); break;
     }
   }
 
@@ -72,7 +54,7 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
   {
     std::mt19937_64 rng(config.seed);
     std::vector<Eigen::VectorXd> qs;
-    for (int s = 0; s < config.samples; ++s) qs.push_back(UniformInLimits(model, rng));
+    for (int s = 0; s < config.samples; ++s) qs.push_back(SampleJointsUniform(model, rng));
     double sink = 0.0;
     const int repeats = 5;
     const auto start = Clock::now();
@@ -111,15 +93,15 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
       b.own_solved += result.solved() ? 1 : 0;
       ++statuses[result.status];
       iterations += result.iterations;
-      if (config.observe) config.observe(*solver, *workspace, result);
+      if (config.observe) config.observe(*solver, *workspace, X, result);
       if (config.progress) config.progress(b.name, s + 1, config.samples);
     }
     std::sort(times_us.begin(), times_us.end());
     double sum = 0.0;
     for (double t : times_us) sum += t;
     b.mean_us = times_us.empty() ? 0.0 : sum / static_cast<double>(times_us.size());
-    b.median_us = Percentile(times_us, 0.5);
-    b.p99_us = Percentile(times_us, 0.99);
+    b.median_us = planner::Percentile(times_us, 0.5);
+    b.p99_us = planner::Percentile(times_us, 0.99);
     b.max_us = times_us.empty() ? 0.0 : times_us.back();
     b.mean_iterations = config.samples ? iterations / config.samples : 0.0;
     for (const auto& [status, count] : statuses) b.status_counts.emplace_back(status, count);

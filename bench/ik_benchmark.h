@@ -25,8 +25,10 @@ struct IkBenchmarkConfig {
   /** Called after each solver finishes a sample (for progress display); may be empty. */
   std::function<void(const std::string& solver, int done, int total)> progress;
   /** Called after every solve, outside the timed region, with the solver's workspace (for per-solver
-   *  counters such as SrsSolver::Stats); may be empty. */
-  std::function<void(const IkSolver& solver, const IkWorkspace& workspace, const IkResult& result)> observe;
+   *  counters such as SrsSolver::Stats), the target and the result; may be empty. */
+  std::function<void(const IkSolver& solver, const IkWorkspace& workspace, const Eigen::Isometry3d& target,
+                     const IkResult& result)>
+      observe;
 };
 
 /** Figures of one solver over all samples. Times include failures. */

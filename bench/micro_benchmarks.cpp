@@ -3,6 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "ik/joint_sampling.h"
 #include "ik/kdl_solver.h"
 #include "ik/kinematics.h"
 #include "ik/srs_solver.h"
@@ -21,14 +22,7 @@ const srsplan::RobotModel& Iiwa() {
 std::vector<Eigen::VectorXd> Configurations(int count) {
   std::mt19937_64 rng(7);
   std::vector<Eigen::VectorXd> qs;
-  for (int k = 0; k < count; ++k) {
-    Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) {
-      std::uniform_real_distribution<double> d(Iiwa().lower_limits()[i], Iiwa().upper_limits()[i]);
-      q[i] = d(rng);
-    }
-    qs.push_back(q);
-  }
+  for (int k = 0; k < count; ++k) qs.push_back(srsplan::SampleJointsUniform(Iiwa(), rng));
   return qs;
 }
 
@@ -108,7 +102,8 @@ const SrsInputs& Inputs(const srsplan::SrsSolver& solver, srsplan::internal::HPa
   hp->l1 = srs.l1;
   hp->l2 = srs.l2;
   hp->l3 = srs.l3;
-  hp->bend_max[0] = hp->bend_max[1] = hp->bend_max[2] = 120 * M_PI / 180;
+  const srsplan::PaperJointLimits limits = srsplan::PaperLimits(srs, Iiwa());
+  for (int b = 0; b < 3; ++b) hp->bend_max[b] = limits.bend_max[static_cast<std::size_t>(b)];
   hp->exact_fixed_point = true;
   hp->fixed_point_tol = std::numeric_limits<double>::infinity();
   if (!in.P_nt.empty()) return in;
@@ -144,12 +139,7 @@ void BM_SrsMapG(benchmark::State& state) {
   std::vector<srsplan::internal::HResult> h;
   for (std::size_t i = 0; i < in.P_nt.size(); ++i) h.push_back(srsplan::internal::MapH(hp, in.P_nt[i], in.l4_hat[i], P3_0, P4_0));
   srsplan::internal::GParams gp;
-  for (int i = 0; i < 7; ++i) {
-    const double a = solver.structure().sign[i] * Iiwa().lower_limits()[i];
-    const double b = solver.structure().sign[i] * Iiwa().upper_limits()[i];
-    gp.lo[i] = std::min(a, b);
-    gp.hi[i] = std::max(a, b);
-  }
+  srsplan::internal::SetGLimits(srsplan::PaperLimits(solver.structure(), Iiwa()), &gp);
   Eigen::Matrix<double, 7, 1> candidates[64];
   const Eigen::Matrix<double, 7, 1> theta_init = Eigen::Matrix<double, 7, 1>::Zero();
   std::size_t k = 0;

@@ -7,6 +7,7 @@ add_library(srsplan_ik
   kinematics.cpp
   srs_structure.cpp
   ik_solver.cpp
+  joint_sampling.cpp
   kdl_chain.cpp
   kdl_solver.cpp
   srs_map_h.cpp

@@ -134,6 +134,7 @@ HResult MapH(const HParams& p, const Vec3& P_nt, const Vec3& l4_hat, const Vec3&
           P4 = P4_star;
           r.error = (P4 - P_nt).norm();
           r.status = HStatus::kConverged;
+          r.limit_point = true;
           break;
         }
       }
@@ -166,9 +167,9 @@ void ElbowAndWrist(const SrsStructure& srs, const Eigen::Matrix<double, 7, 1>& t
 
 int DefaultHIterationCap(double l2, double l3, double epsilon_tol_m) {
   const double bound = l2 * l3 / (2.0 * (l2 + l3) * epsilon_tol_m);
-  const double cap = kHCapMargin * kHIterationsPerBound * bound;
+  const double cap = kHCapMargin * kHIterationsPerBound * bound + kHLimitCrawlIterations;
   constexpr double kMaxCap = std::numeric_limits<int>::max() / 2;
-  return static_cast<int>(std::clamp(std::ceil(cap), 1000.0, kMaxCap));
+  return static_cast<int>(std::min(std::ceil(cap), kMaxCap));
 }
 
 }  // namespace srsplan::internal

@@ -32,6 +32,9 @@ struct HResult {
   Eigen::Vector3d P3{Eigen::Vector3d::Zero()}, P4{Eigen::Vector3d::Zero()};
   double error{0};
   int iterations{0};
+  /** exact_fixed_point: the iteration's limit point was taken in closed form (false: the paper-rule
+   *  iterate, because limit corrections were still acting when the rule stopped it). */
+  bool limit_point{false};
 };
 
 /** The first mapping h (Eqs. 6-7) in the canonical frame C from the initial elbow and wrist. */
@@ -43,17 +46,26 @@ void ElbowAndWrist(const SrsStructure& srs, const Eigen::Matrix<double, 7, 1>& t
                    Eigen::Vector3d* P4);
 
 /**
- * Iteration cap of h for the paper's stopping rule (||P4'' - P_nt|| <= eps_tol) derived from the arm:
- * near a straight elbow the iteration contracts like cos^2(theta_4) per step while the error it must
- * remove shrinks like the stretch deficit l2 l3 theta_4^2 / (2 (l2 + l3)), so the number of iterations
- * the rule needs peaks at about kHIterationsPerBound * l2 l3 / (2 (l2 + l3) eps_tol) (measured on the
- * iiwa in tests/srs_map_h_test.cpp). The cap is kHCapMargin times that peak, at least 1000.
+ * Iteration cap of h for the paper's stopping rule (||P4'' - P_nt|| <= eps_tol with the bends inside
+ * their limits), derived from the arm. Two things make the rule slow:
+ *  - Near a straight elbow the iteration contracts like cos^2(theta_4) per step while the error it must
+ *    remove shrinks like the stretch deficit l2 l3 theta_4^2 / (2 (l2 + l3)); towards theta_4 = 0 the
+ *    convergence becomes sublinear and the iterations the rule needs approach
+ *    kHIterationsPerBound * l2 l3 / (2 (l2 + l3) eps_tol) (102,439 on the iiwa 14 at 1e-6; measured peak
+ *    0.999 of it, tests/srs_map_h_test.cpp).
+ *  - With a bend held on its limit by the corrections of Eqs. (6)-(7) the iterate can creep onto the
+ *    limit from outside for many iterations whatever eps_tol is (measured on the iiwa 14: at most 603,975
+ *    over 100,000 random targets, 353,690 over 20,000 near-straight ones).
+ * The cap is kHCapMargin times the first plus kHLimitCrawlIterations.
  */
 int DefaultHIterationCap(double l2, double l3, double epsilon_tol_m);
 
-/** The peak of the iterations the paper's rule needs, in units of l2 l3 / (2 (l2 + l3) eps_tol). */
+/** The peak of the iterations the paper's rule needs without limit corrections, in units of
+ *  l2 l3 / (2 (l2 + l3) eps_tol). */
 constexpr double kHIterationsPerBound = 1.0;
 /** Margin of DefaultHIterationCap over that peak. */
 constexpr double kHCapMargin = 4.0;
+/** Allowance for a bend creeping onto its limit (about 3 times the most measured). */
+constexpr double kHLimitCrawlIterations = 2.0e6;
 
 }  // namespace srsplan::internal

@@ -28,8 +28,8 @@ struct SrsSolverOptions {
    *  so repeated paths do not drift by the stopping error). */
   bool exact_fixed_point{false};
   /** Iteration cap of h (IkOptions::max_iterations overrides it); unset = derived from the arm and eps_tol
-   *  (internal::DefaultHIterationCap: 4 times the most iterations the paper's rule needs near a straight
-   *  elbow, 409,760 on the iiwa 14 at eps_tol = 1e-6). */
+   *  (internal::DefaultHIterationCap: 4 times the iterations the paper's rule needs near a straight elbow,
+   *  plus 2,000,000 for a bend creeping onto its limit; 2,409,757 on the iiwa 14 at eps_tol = 1e-6). */
   std::optional<int> max_iterations;
   /** Threshold below which |theta_i| (i = 2, 4, 6) counts as zero in the case split of Section 2.2. */
   double zero_angle_rad{1e-9};

@@ -25,6 +25,7 @@
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <nlopt.hpp>
 
+#include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
 #include "ik/solver_registry.h"
 
@@ -33,8 +34,8 @@ namespace srsplan {
 namespace internal {
 struct TracIkData {
   KDL::Chain chain;
+  const RobotModel* model{nullptr};            // random restarts sample its ranges (ik/joint_sampling.h)
   Eigen::VectorXd lower, upper;                // joint limits, +-inf for continuous joints
-  Eigen::VectorXd sample_lower, sample_upper;  // range of random restarts, [-pi, pi] for continuous
   std::vector<double> lower_bounds, upper_bounds;  // the limits as NLopt takes them
 };
 }  // namespace internal
@@ -159,9 +160,7 @@ struct BestIterate {
 };
 
 void RandomJoints(const internal::TracIkData& d, std::mt19937_64& rng, Eigen::VectorXd* q) {
-  for (Eigen::Index i = 0; i < q->size(); ++i) {
-    (*q)[i] = std::uniform_real_distribution<double>(d.sample_lower[i], d.sample_upper[i])(rng);
-  }
+  SampleJointsUniform(*d.model, rng, q);
 }
 
 // KDL-RR: KDL's joint-limited pseudoinverse Newton iteration with random restarts.
@@ -461,12 +460,7 @@ TracIkSolver::TracIkSolver(const RobotModel& model, TracIkOptions options) : mod
   const int n = model.num_joints();
   data->lower = model.lower_limits();
   data->upper = model.upper_limits();
-  data->sample_lower.resize(n);
-  data->sample_upper.resize(n);
-  for (int i = 0; i < n; ++i) {
-    data->sample_lower[i] = std::isfinite(data->lower[i]) ? data->lower[i] : -M_PI;
-    data->sample_upper[i] = std::isfinite(data->upper[i]) ? data->upper[i] : M_PI;
-  }
+  data->model = &model;
   data->lower_bounds.assign(data->lower.data(), data->lower.data() + n);
   data->upper_bounds.assign(data->upper.data(), data->upper.data() + n);
   data_ = std::move(data);

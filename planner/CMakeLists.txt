@@ -5,6 +5,7 @@ add_library(srsplan_planner
   path_runner.cpp
   path_metrics.cpp
   reach_check.cpp
+  statistics.cpp
 )
 add_library(srsplan::planner ALIAS srsplan_planner)
 target_compile_features(srsplan_planner PUBLIC cxx_std_17)

@@ -7,12 +7,8 @@ namespace srsplan::planner {
 
 std::optional<ReachViolation> FindPointOutOfReach(const RobotModel& model, const SrsStructure& srs,
                                                   const CartesianPath& path) {
-  const Joint& elbow = model.joint(3);
-  const double theta4_max = std::min(M_PI, std::max(std::abs(elbow.lower_rad), std::abs(elbow.upper_rad)));
-  // |P4 - P2|^2 = l2^2 + l3^2 + 2 l2 l3 cos(θ4): longest straight, shortest at the limit.
-  const double max_m = srs.l2 + srs.l3;
-  const double min_m =
-      std::sqrt(std::max(0.0, srs.l2 * srs.l2 + srs.l3 * srs.l3 + 2 * srs.l2 * srs.l3 * std::cos(theta4_max)));
+  const WristRange range = WristDistanceRange(srs, model);
+  const double max_m = range.max_m, min_m = range.min_m;
   const Eigen::Vector3d p_shoulder = srs.X_BC * Eigen::Vector3d(0, 0, srs.l1);
   const Eigen::Isometry3d X_T7 = srs.X_7T.inverse();
   constexpr double kSlack_m = 1e-9;

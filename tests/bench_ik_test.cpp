@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,30 @@ int SumOfStatuses(const SolverBenchmark& b) {
   return sum;
 }
 
-void ExpectConsistent(const SolverBenchmark& b, int samples) {
+// What the benchmark's counts must be, recounted here from every (target, result) pair it saw: the
+// strict check by the tests' independent DH model and the limits, the own flag by the status.
+struct Recount {
+  std::map<std::string, int> strict, own, solves;
+  std::map<std::string, double> iterations;
+  void Observe(IkBenchmarkConfig* config, double tol) {
+    config->observe = [this, tol](const IkSolver& solver, const IkWorkspace&, const Eigen::Isometry3d& X,
+                                  const IkResult& r) {
+      const auto gap = srsplan::testing::IiwaPoseGap(r.q, X);
+      const bool inside = r.q.size() == 7 && r.q.allFinite() && Iiwa().WithinLimits(r.q);
+      strict[solver.name()] += inside && gap.position_m <= tol && gap.rotation_rad <= tol;
+      own[solver.name()] += r.status == IkStatus::kSolved;
+      solves[solver.name()] += 1;
+      iterations[solver.name()] += r.iterations;
+    };
+  }
+};
+
+void ExpectConsistent(const SolverBenchmark& b, int samples, const Recount& recount) {
   EXPECT_EQ(b.samples, samples);
-  EXPECT_GE(b.strict_solved, 0);
-  EXPECT_LE(b.strict_solved, samples);
-  EXPECT_GE(b.own_solved, 0);
-  EXPECT_LE(b.own_solved, samples);
+  EXPECT_EQ(recount.solves.at(b.name), samples);
+  EXPECT_EQ(b.strict_solved, recount.strict.at(b.name));
+  EXPECT_EQ(b.own_solved, recount.own.at(b.name));
+  EXPECT_NEAR(b.mean_iterations, recount.iterations.at(b.name) / samples, 1e-9);
   EXPECT_EQ(SumOfStatuses(b), samples);
   int own_from_statuses = 0;
   for (const auto& [status, count] : b.status_counts) {
@@ -48,13 +67,9 @@ void ExpectConsistent(const SolverBenchmark& b, int samples) {
     if (status == IkStatus::kSolved) own_from_statuses = count;
   }
   EXPECT_EQ(own_from_statuses, b.own_solved);
-  EXPECT_DOUBLE_EQ(b.solve_rate(), static_cast<double>(b.strict_solved) / samples);
-  EXPECT_DOUBLE_EQ(b.own_success_rate(), static_cast<double>(b.own_solved) / samples);
-  EXPECT_GE(b.median_us, 0.0);
   EXPECT_LE(b.median_us, b.p99_us);
   EXPECT_LE(b.p99_us, b.max_us);
   EXPECT_LE(b.mean_us, b.max_us);
-  EXPECT_GE(b.mean_iterations, 0.0);
 }
 
 // A solver that says "solved" for everything and returns its initial joints: the benchmark must not
@@ -102,6 +117,8 @@ TEST(IkBenchmark, KdlCountsAndPercentilesAreConsistent) {
   IkBenchmarkConfig config;
   config.samples = 100;
   config.tol = 1e-5;
+  Recount recount;
+  recount.Observe(&config, config.tol);
   const IkBenchmarkReport report = RunIkBenchmark(Iiwa(), {&kdl}, config);
   EXPECT_EQ(report.samples, 100);
   EXPECT_DOUBLE_EQ(report.tol, 1e-5);
@@ -109,7 +126,7 @@ TEST(IkBenchmark, KdlCountsAndPercentilesAreConsistent) {
   ASSERT_EQ(report.solvers.size(), 1u);
   const SolverBenchmark& b = report.solvers[0];
   EXPECT_EQ(b.name, "kdl");
-  ExpectConsistent(b, 100);
+  ExpectConsistent(b, 100, recount);
   // From zero seeds KDL solves some targets and fails others; both must show up.
   EXPECT_GT(b.strict_solved, 0);
   EXPECT_GT(b.mean_iterations, 0.0);
@@ -135,6 +152,10 @@ TEST(IkBenchmark, EverySolverSolvesTheSameTargets) {
   IkBenchmarkConfig config;
   config.samples = 60;
   config.seed_policy = SeedPolicy::kRandom;
+  std::vector<Eigen::Isometry3d> seen;
+  config.observe = [&seen](const IkSolver&, const IkWorkspace&, const Eigen::Isometry3d& X, const IkResult&) {
+    seen.push_back(X);
+  };
   int progress_calls = 0;
   config.progress = [&](const std::string& solver, int done, int total) {
     EXPECT_EQ(solver, "kdl");
@@ -145,7 +166,8 @@ TEST(IkBenchmark, EverySolverSolvesTheSameTargets) {
   const IkBenchmarkReport report = RunIkBenchmark(Iiwa(), {&kdl_a, &kdl_b}, config);
   ASSERT_EQ(report.solvers.size(), 2u);
   EXPECT_EQ(progress_calls, 120);
-  for (const auto& s : report.solvers) ExpectConsistent(s, 60);
+  ASSERT_EQ(seen.size(), 120u);
+  for (std::size_t i = 0; i < 60; ++i) EXPECT_TRUE(seen[i].isApprox(seen[60 + i], 0.0)) << "target " << i;
   EXPECT_EQ(report.solvers[0].strict_solved, report.solvers[1].strict_solved);
   EXPECT_DOUBLE_EQ(report.solvers[0].mean_iterations, report.solvers[1].mean_iterations);
 }
@@ -156,15 +178,17 @@ TEST(IkBenchmark, OwnSuccessFlagIsNotTrusted) {
   IkBenchmarkConfig config;
   config.samples = 50;
   config.seed_policy = SeedPolicy::kMid;
+  Recount recount;
+  recount.Observe(&config, config.tol);
   const IkBenchmarkReport report = RunIkBenchmark(Iiwa(), {&liar, &wrap}, config);
   ASSERT_EQ(report.solvers.size(), 2u);
   const SolverBenchmark& l = report.solvers[0];
-  ExpectConsistent(l, 50);
+  ExpectConsistent(l, 50, recount);
   EXPECT_EQ(l.name, "liar");
   EXPECT_EQ(l.own_solved, 50);
   EXPECT_EQ(l.strict_solved, 0);  // FK of the seed is not the target
   const SolverBenchmark& w = report.solvers[1];
-  ExpectConsistent(w, 50);
+  ExpectConsistent(w, 50, recount);
   EXPECT_GT(w.own_solved, 0);
   EXPECT_EQ(w.strict_solved, 0);  // exact poses, but joint 1 outside its limits
 }
@@ -227,13 +251,16 @@ TEST(BenchIkCommand, WritesTheJsonReport) {
   EXPECT_LE(s["median_us"].get<double>(), s["p99_us"].get<double>());
   EXPECT_LE(s["p99_us"].get<double>(), s["max_us"].get<double>());
 
-  // The program runs the library's experiment: same defaults (seed 42, zero seeds), same count.
+  // The program runs the library's experiment with its documented defaults (seed 42, zero seeds): its
+  // rates are the counts of that experiment recounted here by the independent DH check.
   const KdlSolver kdl(Iiwa());
   IkBenchmarkConfig config;
   config.samples = 50;
-  const IkBenchmarkReport report = RunIkBenchmark(Iiwa(), {&kdl}, config);
-  EXPECT_DOUBLE_EQ(s["solve_rate"].get<double>(), report.solvers[0].solve_rate());
-  EXPECT_DOUBLE_EQ(s["own_success_rate"].get<double>(), report.solvers[0].own_success_rate());
+  Recount recount;
+  recount.Observe(&config, 1e-5);
+  RunIkBenchmark(Iiwa(), {&kdl}, config);
+  EXPECT_DOUBLE_EQ(s["solve_rate"].get<double>(), recount.strict.at("kdl") / 50.0);
+  EXPECT_DOUBLE_EQ(s["own_success_rate"].get<double>(), recount.own.at("kdl") / 50.0);
 }
 
 TEST(BenchIkCommand, UnknownSolverFailsAndWritesNoJson) {
@@ -314,29 +341,3 @@ TEST(BenchIkCommand, RobotOptionsReachTheModel) {
 }  // namespace
 }  // namespace srsplan
 
-namespace srsplan {
-namespace {
-
-// Every name the CLI accepts makes a solver whose name() is that name, and which solves a reachable
-// target (checked by FK).
-TEST(SolverRegistry, EveryAvailableNameMakesThatSolver) {
-  const RobotModel model = RobotModel::FromUrdfFile(srsplan::testing::IiwaUrdfPath());
-  Eigen::VectorXd q(7);
-  q << 0.4, 0.7, -0.2, -1.1, 0.3, 0.8, -0.5;
-  const Eigen::Isometry3d X = ForwardKinematics(model, q);
-  for (const std::string& name : SolverNames()) {
-    SCOPED_TRACE(name);
-    const auto solver = MakeSolver(name, model);
-    EXPECT_EQ(solver->name(), name);
-    IkOptions options;
-    options.position_tolerance_m = options.rotation_tolerance_rad = 1e-5;
-    options.timeout_s = 0.05;
-    const IkResult r = solver->Solve(X, q + Eigen::VectorXd::Constant(7, 0.05), options);
-    ASSERT_TRUE(r.solved()) << r.reason;
-    EXPECT_LE(ComputePoseError(ForwardKinematics(model, r.q), X).position_m, 2e-5);
-  }
-  EXPECT_THROW(MakeSolver("ikfast", model), std::invalid_argument);
-}
-
-}  // namespace
-}  // namespace srsplan

@@ -65,11 +65,10 @@ TEST(KdlSolver, RoundTripsOnRandomReachablePoses) {
     solver.Solve(p.X_BT, p.seed, IkOptions{}, *workspace, &result);
     ASSERT_EQ(result.q.size(), 7);
     EXPECT_GT(result.iterations, 0);
-    EXPECT_GE(result.solve_time_s, 0.0);
-    // The reported errors are Eq. (40) at the returned q.
-    const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), result.q), p.X_BT);
-    EXPECT_DOUBLE_EQ(result.position_error_m, e.position_m);
-    EXPECT_DOUBLE_EQ(result.rotation_error_rad, e.rotation_rad);
+    // The reported errors are Eq. (40) at the returned q, here by the tests' independent DH model.
+    const auto e = srsplan::testing::IiwaPoseGap(result.q, p.X_BT);
+    EXPECT_NEAR(result.position_error_m, e.position_m, 1e-12);
+    EXPECT_NEAR(result.rotation_error_rad, e.rotation_rad, 1e-9);
     if (!result.solved()) {
       EXPECT_EQ(result.status, IkStatus::kNoConvergence);
       EXPECT_STRNE(result.reason, "");

@@ -15,30 +15,10 @@ namespace {
 
 using srsplan::testing::IiwaUrdfPath;
 using srsplan::testing::RandomJoints;
+using srsplan::testing::IiwaDhForwardKinematics;
 using srsplan::testing::Reproducer;
 
 using srsplan::testing::Iiwa;
-
-// The real LBR iiwa's standard DH parameters (a_i = 0), written out here so the test does not share
-// code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i).
-Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
-  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
-  const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 7; ++i) {
-    const double ct = std::cos(q[i]), st = std::sin(q[i]);
-    const double ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
-    Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, 0.0,
-         st, ct * ca, -ct * sa, 0.0,
-         0.0, sa, ca, d[i],
-         0.0, 0.0, 0.0, 1.0;
-    T = T * A;
-  }
-  Eigen::Isometry3d X;
-  X.matrix() = T;
-  return X;
-}
 
 // Rotation vector (axis * angle) of R, the matrix logarithm.
 Eigen::Vector3d RotationLog(const Eigen::Matrix3d& R) {

@@ -84,10 +84,10 @@ TEST(SolvePath, ErrorsAreRecomputedByForwardKinematics) {
   const CartesianPath path = FivePoints();
   const PathSolution s = SolvePath(solver, path, Eigen::VectorXd::Zero(7));
   for (std::size_t i = 0; i < 5; ++i) {
-    const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), s.points[i].q), path.X_BT[i]);
+    const auto e = srsplan::testing::IiwaPoseGap(s.points[i].q, path.X_BT[i]);
     EXPECT_GT(s.points[i].position_error_m, 1e-4) << "the scripted solver's answers are off the targets";
-    EXPECT_DOUBLE_EQ(s.points[i].position_error_m, e.position_m);
-    EXPECT_DOUBLE_EQ(s.points[i].rotation_error_rad, e.rotation_rad);
+    EXPECT_NEAR(s.points[i].position_error_m, e.position_m, 1e-12);
+    EXPECT_NEAR(s.points[i].rotation_error_rad, e.rotation_rad, 1e-9);
   }
 }
 

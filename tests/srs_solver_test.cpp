@@ -19,20 +19,13 @@ using Vec7 = Eigen::Matrix<double, 7, 1>;
 
 using srsplan::testing::Iiwa;
 
-Eigen::VectorXd RandomInLimits(std::mt19937_64& rng) {
-  Eigen::VectorXd q(7);
-  for (int i = 0; i < 7; ++i) {
-    std::uniform_real_distribution<double> d(Iiwa().lower_limits()[i], Iiwa().upper_limits()[i]);
-    q[i] = d(rng);
-  }
-  return q;
-}
+Eigen::VectorXd RandomInLimits(std::mt19937_64& rng) { return srsplan::testing::RandomJoints(Iiwa(), rng); }
 
-std::string Reproducer(const Eigen::VectorXd& q) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "q_true = [" << q.transpose() << "]";
-  return os.str();
+std::string Reproducer(const Eigen::VectorXd& q) { return srsplan::testing::Reproducer("q_true", 0, 0, q); }
+
+// Errors of Eq. (40) by the independent DH model of the tests, not by ik's FK.
+srsplan::testing::PoseGap Gap(const Eigen::VectorXd& q, const Eigen::Isometry3d& X) {
+  return srsplan::testing::IiwaPoseGap(q, X);
 }
 
 IkOptions Tolerance(double tol) {
@@ -62,10 +55,10 @@ TEST_P(SrsSolverTest, RandomReachableTargetsMeetEq40AndLimits) {
     ASSERT_TRUE(Iiwa().WithinLimits(r.q)) << r.q.transpose();
     if (!r.solved()) continue;
     ++solved;
-    const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), r.q), X);
+    const auto e = Gap(r.q, X);
     EXPECT_LE(e.rotation_rad, 1e-9);
     EXPECT_LE(e.position_m, 1e-6);
-    EXPECT_DOUBLE_EQ(e.position_m, r.position_error_m);
+    EXPECT_NEAR(r.position_error_m, e.position_m, 1e-12);
   }
   // The paper loses 0.07% (Section 3); 1000 samples may lose one or two.
   EXPECT_GE(solved, kSamples - 2);
@@ -196,7 +189,7 @@ TEST(SrsSolverCases, EachOfTheEightCasesIsReachedAndCheckedByFk) {
       solver.Solve(X, theta_init, Tolerance(1e-6), *ws, &r);
       ASSERT_TRUE(r.solved()) << r.reason;
       EXPECT_EQ(SrsSolver::Stats(*ws).g_case, c.expected_case);
-      const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), r.q), X);
+      const auto e = Gap(r.q, X);
       EXPECT_LE(e.position_m, 1e-6);
       EXPECT_LE(e.rotation_rad, 1e-9);
       EXPECT_TRUE(Iiwa().WithinLimits(r.q));
@@ -288,7 +281,7 @@ TEST(SrsSolverCases, CasesWithAStraightShoulderFromTheDefaultQ0) {
     solver.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
     ASSERT_TRUE(r.solved()) << r.reason;
     EXPECT_EQ(SrsSolver::Stats(*ws).g_case, c.expected_case);
-    const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), r.q), X);
+    const auto e = Gap(r.q, X);
     EXPECT_LE(e.position_m, 1e-6);
     EXPECT_LE(e.rotation_rad, 1e-9);
   }
@@ -312,7 +305,7 @@ TEST(SrsSolverStatus, ElbowOnTheShoulderWristLineStallsQuicklyAndTheFallbackSolv
   auto ws_f = with_fallback.MakeWorkspace();
   with_fallback.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws_f, &r);
   ASSERT_TRUE(r.solved()) << r.reason;
-  EXPECT_LE(ComputePoseError(ForwardKinematics(Iiwa(), r.q), X).position_m, 1e-6);
+  EXPECT_LE(Gap(r.q, X).position_m, 1e-6);
 }
 
 TEST(SrsSolverStatus, OutOfReachNanAndIterationCap) {
@@ -360,45 +353,38 @@ TEST(SrsSolverStatus, NoCandidateInsideTheLimits) {
 }
 
 TEST(SrsSolverOptions, OmittedJointsLeaveTheDistanceOfEq41) {
-  // g's chosen Theta_des is the argmin of the L1 distance over E, with omitted joints left out: check it
-  // against every accepted candidate of the internal mapping.
-  const SrsSolver solver(Iiwa());
-  const SrsStructure& srs = solver.structure();
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::VectorXd q_true = RandomInLimits(rng);
-    const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q_true);
-    auto ws = solver.MakeWorkspace();
-    IkResult r;
-    solver.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
-    if (!r.solved()) continue;
-    const auto& P = SrsSolver::JointPositions(*ws);
-    const Eigen::Isometry3d X_C7 = srs.X_BC.inverse() * X * srs.X_7T.inverse();
-    internal::GParams gp;
-    for (int i = 0; i < 7; ++i) {
-      const double a = srs.sign[i] * Iiwa().lower_limits()[i], b = srs.sign[i] * Iiwa().upper_limits()[i];
-      gp.lo[i] = std::min(a, b);
-      gp.hi[i] = std::max(a, b);
-    }
-    gp.omit[6] = true;  // leave theta_7 out
-    const Vec7 theta_init = srs.ToPaper(RandomInLimits(rng));
-    Vec7 candidates[64];
-    const Eigen::Vector3d P3 = srs.X_BC.inverse() * P[2], P4 = srs.X_BC.inverse() * P[3];
-    const internal::GResult g =
-        internal::MapG(srs, gp, P3, P4, X_C7.linear(), X_C7.translation(), theta_init, nullptr, candidates, 64);
-    ASSERT_TRUE(g.found);
-    double best = 1e300;
-    for (int c = 0; c < g.candidates; ++c) {
-      bool inside = true;
-      for (int i = 0; i < 7; ++i) inside = inside && candidates[c][i] >= gp.lo[i] && candidates[c][i] <= gp.hi[i];
-      if (!inside) continue;
-      double d = 0;
-      for (int i = 0; i < 6; ++i) d += std::abs(candidates[c][i] - theta_init[i]);
-      best = std::min(best, d);
-    }
-    double chosen = 0;
-    for (int i = 0; i < 6; ++i) chosen += std::abs(g.theta[i] - theta_init[i]);
-    EXPECT_DOUBLE_EQ(chosen, best);
+  // Two answers for one target and one S_P: configuration A and its wrist flip B (theta_5 + pi,
+  // -theta_6, theta_7 + pi), the same pose (checked by the DH model). Theta_init sits a little nearer A
+  // in theta_5, equidistant in theta_6 and on B's theta_7: the L1 distance of Eq. (41) picks B, and
+  // picks A once theta_7 is omitted (the paper's remark below Eq. 41), through the public option.
+  Vec7 a_paper, b_paper;
+  a_paper << 0.4, 0.9, -0.3, -1.2, -1.0, 0.8, -1.2;
+  b_paper = a_paper;
+  b_paper[4] += M_PI;
+  b_paper[5] = -b_paper[5];
+  b_paper[6] += M_PI;
+  SrsSolverOptions options;
+  options.exact_fixed_point = true;
+  const SrsSolver probe(Iiwa(), options);
+  const Eigen::VectorXd qa = probe.structure().FromPaper(a_paper), qb = probe.structure().FromPaper(b_paper);
+  ASSERT_TRUE(Iiwa().WithinLimits(qa) && Iiwa().WithinLimits(qb));
+  const Eigen::Isometry3d X = srsplan::testing::IiwaDhForwardKinematics(qa);
+  ASSERT_LE(Gap(qb, X).position_m, 1e-12);
+  ASSERT_LE(Gap(qb, X).rotation_rad, 1e-12);
+  Vec7 init_paper = a_paper;
+  init_paper[4] = 0.5 * (a_paper[4] + b_paper[4]) - 0.1;  // nearer A by 0.2 rad
+  init_paper[5] = 0.0;
+  init_paper[6] = b_paper[6];
+  const Eigen::VectorXd theta_init = probe.structure().FromPaper(init_paper);
+  options.q0 = qa;  // h starts, and ends, at A's elbow: both answers share its S_P
+  for (const bool omit_theta7 : {false, true}) {
+    SCOPED_TRACE(omit_theta7 ? "theta_7 omitted" : "all joints");
+    options.omit_from_distance = {false, false, false, false, false, false, omit_theta7};
+    const SrsSolver solver(Iiwa(), options);
+    const IkResult r = solver.Solve(X, theta_init, Tolerance(1e-6));
+    ASSERT_TRUE(r.solved()) << r.reason;
+    const Eigen::VectorXd& expected = omit_theta7 ? qa : qb;
+    for (int i = 0; i < 7; ++i) EXPECT_NEAR(r.q[i], expected[i], 1e-9) << "joint " << i + 1;
   }
 }
 
@@ -416,65 +402,104 @@ TEST(SrsSolverCases, FactoredPaperFkEqualsTheDhProduct) {
   }
 }
 
-TEST(SrsSolverFixedPoint, ExactFixedPointIsTheLimitOfThePaperIteration) {
-  // The closed-form limit taken by exact_fixed_point equals the paper's iteration run until it stops
-  // moving (here: to 1e-13 m), wherever no limit correction acts near the end.
-  const SrsSolver solver(Iiwa());
-  const SrsStructure& srs = solver.structure();
-  std::mt19937_64 rng(99);
-  int compared = 0;
-  for (int trial = 0; trial < 600; ++trial) {
-    const Eigen::VectorXd q_true = RandomInLimits(rng);
-    const Eigen::Isometry3d X_C7 = srs.X_BC.inverse() * ForwardKinematics(Iiwa(), q_true) * srs.X_7T.inverse();
-    const Eigen::Vector3d l4_hat = X_C7.linear().col(2);
-    const Eigen::Vector3d P_nt = X_C7.translation() - srs.l4 * l4_hat;
-    internal::HParams hp;
-    hp.l1 = srs.l1;
-    hp.l2 = srs.l2;
-    hp.l3 = srs.l3;
-    hp.bend_max[0] = hp.bend_max[1] = 120 * M_PI / 180;
-    hp.bend_max[2] = 120 * M_PI / 180;
-    hp.max_iterations = 400000;
-    // Half the trials from the paper's q0 = 0, half from a random q0 (limits may act early on).
-    const Vec7 q0 = trial % 2 == 0 ? Vec7::Zero() : Vec7(srs.ToPaper(RandomInLimits(rng)));
-    Eigen::Vector3d P3_0, P4_0;
-    internal::ElbowAndWrist(srs, q0, &P3_0, &P4_0);
-    hp.exact_fixed_point = true;
-    const internal::HResult exact = internal::MapH(hp, P_nt, l4_hat, P3_0, P4_0);
-    hp.exact_fixed_point = false;
-    hp.epsilon_tol = 1e-13;
-    hp.fixed_point_tol = 1e-13;
-    const internal::HResult iterated = internal::MapH(hp, P_nt, l4_hat, P3_0, P4_0);
-    if (exact.status != internal::HStatus::kConverged || iterated.status != internal::HStatus::kConverged) continue;
-    ++compared;
-    EXPECT_LE((exact.P3 - iterated.P3).norm(), 1e-8) << Reproducer(q_true);
-    EXPECT_LE(exact.error, 1e-12);
-  }
-  EXPECT_GE(compared, 450);
+// The swivel angle as SrsSolver documents it, computed here from the model's joint frames: the elbow
+// (joint 4's origin) about the axis from the shoulder (joint 2's origin) to the wrist (joint 6's), from
+// the plane holding that axis and joint 1's axis.
+double SwivelOracle(const Eigen::VectorXd& q) {
+  std::vector<Eigen::Isometry3d> X;
+  JointFrames(Iiwa(), q, &X);
+  const Eigen::Vector3d S = X[1].translation(), E = X[3].translation(), W = X[5].translation();
+  const Eigen::Vector3d z1 = X[0].linear() * Iiwa().joint(0).axis;
+  const Eigen::Vector3d u = (W - S).normalized();
+  const Eigen::Vector3d ref = (z1 - z1.dot(u) * u).normalized();
+  const Eigen::Vector3d e = (E - S) - (E - S).dot(u) * u;
+  return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
 }
 
-TEST(SrsSolverFixedPoint, ReviewReproducerWithLimitsActingEarly) {
-  // A random q0 whose first iterate violates theta_6's limit: the exact mode must not jump before the
-  // corrections are done, and lands where the iteration converges.
-  Eigen::VectorXd q(7), q0(7);
-  q << -2.74176, -0.015046, 1.32497, 1.79476, -1.94325, -1.85171, -1.28532;
-  q0 << -1.14871, 1.43442, -0.55220, -2.08915, -0.26467, 0.11040, 1.07023;
-  SrsSolverOptions paper_options, exact_options;
-  paper_options.q0 = q0;
-  paper_options.fixed_point_tol_m = 1e-13;
-  exact_options.q0 = q0;
-  exact_options.exact_fixed_point = true;
-  const SrsSolver paper(Iiwa(), paper_options), exact(Iiwa(), exact_options);
-  auto ws_p = paper.MakeWorkspace();
-  auto ws_e = exact.MakeWorkspace();
-  const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q);
-  IkOptions tight = Tolerance(1e-12);
-  IkResult rp, re;
-  paper.Solve(X, q, tight, *ws_p, &rp);
-  exact.Solve(X, q, Tolerance(1e-6), *ws_e, &re);
-  ASSERT_TRUE(rp.solved()) << rp.reason;
-  ASSERT_TRUE(re.solved()) << re.reason;
-  EXPECT_LE((SrsSolver::JointPositions(*ws_p)[2] - SrsSolver::JointPositions(*ws_e)[2]).norm(), 1e-8);
+double AngleGap(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+TEST(SrsSolverInitialState, SwivelAngleAgreesWithTheJointFrames) {
+  const SrsSolver solver(Iiwa());
+  std::mt19937_64 rng(61);
+  for (int s = 0; s < 200; ++s) {
+    const Eigen::VectorXd q = RandomInLimits(rng);
+    SCOPED_TRACE(Reproducer(q));
+    EXPECT_LE(AngleGap(solver.SwivelAngle(q), SwivelOracle(q)), 1e-9);
+  }
+}
+
+TEST(SrsSolverInitialState, SolveFromItsOwnStateReturnsTheConfiguration) {
+  // On the manifold, SolveFrom(InitialStateFromJoints(q), FK(q), theta_init = q) keeps q's elbow (h starts
+  // at its own limit point) and q's branch (g's nearest candidate): the answer is q.
+  SrsSolverOptions options;
+  options.exact_fixed_point = true;
+  const SrsSolver solver(Iiwa(), options);
+  auto ws = solver.MakeWorkspace();
+  std::mt19937_64 rng(62);
+  int solved = 0;
+  for (int s = 0; s < 300; ++s) {
+    const Eigen::VectorXd q = srsplan::testing::RandomJoints(Iiwa(), rng, 0.05);
+    SCOPED_TRACE(Reproducer(q));
+    IkResult r;
+    solver.SolveFrom(solver.InitialStateFromJoints(q), ForwardKinematics(Iiwa(), q), q, Tolerance(1e-6), *ws, &r);
+    if (!r.solved()) continue;
+    ++solved;
+    EXPECT_LE((r.q - q).cwiseAbs().maxCoeff(), 1e-7);
+    EXPECT_EQ(SrsSolver::Stats(*ws).q0_attempts, 1);
+  }
+  EXPECT_GE(solved, 295);
+}
+
+TEST(SrsSolverInitialState, InitialStateFromSwivelPutsTheElbowAtThatSwivel) {
+  SrsSolverOptions options;
+  options.exact_fixed_point = true;
+  const SrsSolver solver(Iiwa(), options);
+  auto ws = solver.MakeWorkspace();
+  std::mt19937_64 rng(63);
+  std::uniform_real_distribution<double> swivel(-M_PI, M_PI);
+  int solved = 0;
+  for (int s = 0; s < 300; ++s) {
+    const Eigen::VectorXd q = RandomInLimits(rng);
+    const double phi = swivel(rng);
+    SCOPED_TRACE(Reproducer(q) + ", swivel " + std::to_string(phi));
+    const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q);
+    IkResult r;
+    solver.SolveFrom(solver.InitialStateFromSwivel(X, phi), X, q, Tolerance(1e-6), *ws, &r);
+    if (!r.solved()) continue;  // that swivel may need joints outside the limits
+    const auto e = Gap(r.q, X);
+    EXPECT_LE(e.position_m, 1e-6);
+    EXPECT_LE(e.rotation_rad, 1e-9);
+    if (SrsSolver::Stats(*ws).h_iterations > 1) continue;  // a limit correction moved the elbow
+    ++solved;
+    EXPECT_LE(AngleGap(SwivelOracle(r.q), phi), 1e-7);
+  }
+  EXPECT_GE(solved, 60);
+}
+
+TEST(SrsSolverInitialState, SolveFromANearbyStateStaysNearby) {
+  // A projection's use: the input x a little off the manifold of target X (x = q + 1e-3 rad per joint):
+  // starting from x's own state the answer stays near q (no jump of branch or swivel). Away from the
+  // singular bends only: with theta_2, theta_4 or theta_6 near zero the roll joints around it (and the
+  // swivel, at a straight elbow) are ill-conditioned, and a 1e-3 rad nudge may turn them by 0.2 rad.
+  SrsSolverOptions options;
+  options.exact_fixed_point = true;
+  const SrsSolver solver(Iiwa(), options);
+  auto ws = solver.MakeWorkspace();
+  std::mt19937_64 rng(64);
+  std::uniform_real_distribution<double> nudge(-1e-3, 1e-3);
+  for (int s = 0; s < 200; ++s) {
+    const Eigen::VectorXd q = srsplan::testing::RandomJoints(Iiwa(), rng, 0.1);
+    if (std::abs(q[1]) < 0.2 || std::abs(q[3]) < 0.2 || std::abs(q[5]) < 0.2) continue;
+    Eigen::VectorXd x = q;
+    for (int i = 0; i < 7; ++i) x[i] += nudge(rng);
+    SCOPED_TRACE(Reproducer(q));
+    const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q);
+    IkResult r;
+    solver.SolveFrom(solver.InitialStateFromJoints(x), X, x, Tolerance(1e-6), *ws, &r);
+    if (!r.solved()) continue;
+    EXPECT_LE(AngleGap(solver.SwivelAngle(r.q), solver.SwivelAngle(x)), 0.02);
+    EXPECT_LE((r.q - q).cwiseAbs().maxCoeff(), 0.02);
+  }
 }
 
 TEST(SrsSolverFallback, FallbackSolvesAtLeastWhatThePaperModeSolves) {

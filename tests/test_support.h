@@ -14,9 +14,10 @@
 
 #include <unistd.h>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "ik/joint_sampling.h"
 #include "ik/robot_model.h"
 
 namespace srsplan::testing {
@@ -125,14 +126,44 @@ inline RobotModelOptions IiwaMeshOptions() {
 
 /** A joint vector uniform inside the model's limits ([-pi, pi] for continuous joints). */
 inline Eigen::VectorXd RandomJoints(const RobotModel& model, std::mt19937_64& rng, double margin_rad = 0.0) {
-  Eigen::VectorXd q(model.num_joints());
-  for (int i = 0; i < model.num_joints(); ++i) {
-    const Joint& j = model.joint(i);
-    const double lo = std::isfinite(j.lower_rad) ? j.lower_rad + margin_rad : -M_PI;
-    const double hi = std::isfinite(j.upper_rad) ? j.upper_rad - margin_rad : M_PI;
-    q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+  return SampleJointsUniform(model, rng, margin_rad);
+}
+
+/** The real LBR iiwa's standard DH parameters (a_i = 0), written out here so the tests do not share
+ *  code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i); URDF joint convention (joint 4 included). */
+inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
+  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
+  const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  for (int i = 0; i < 7; ++i) {
+    const double ct = std::cos(q[i]), st = std::sin(q[i]);
+    const double ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
+    Eigen::Matrix4d A;
+    A << ct, -st * ca, st * sa, 0.0,
+         st, ct * ca, -ct * sa, 0.0,
+         0.0, sa, ca, d[i],
+         0.0, 0.0, 0.0, 1.0;
+    T = T * A;
   }
-  return q;
+  Eigen::Isometry3d X;
+  X.matrix() = T;
+  return X;
+}
+
+/** Position error (m) and rotation angle (rad) between two poses, computed here (the angle from the
+ *  quaternion of R_a^T R_b), independently of ik's ComputePoseError. */
+struct PoseGap {
+  double position_m;
+  double rotation_rad;
+};
+inline PoseGap PoseGapOracle(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::Quaterniond dq(Eigen::Matrix3d(a.linear().transpose() * b.linear()));
+  return {(a.translation() - b.translation()).norm(), 2.0 * std::atan2(dq.vec().norm(), std::abs(dq.w()))};
+}
+
+/** The pose gap of q's tip on the iiwa (by the DH model above) to the target X. */
+inline PoseGap IiwaPoseGap(const Eigen::VectorXd& q, const Eigen::Isometry3d& X) {
+  return PoseGapOracle(IiwaDhForwardKinematics(q), X);
 }
 
 /** Prints q with full precision, for reproducers in SCOPED_TRACE. */

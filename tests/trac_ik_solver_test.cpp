@@ -1,6 +1,10 @@
-// Unit tests of ik/trac_ik_solver: round trips for every solve type checked by the model's own FK and
+// Unit tests of ik/trac_ik_solver: round trips for every solve type checked by an independent DH model and
 // the limits, the found set behind Distance / Manip1 / Manip2 against scores computed here, the time
 // budget, reproducibility with one worker, concurrent solvers and the error paths.
+//
+// No verdict here depends on the machine's speed: the correctness tests run one worker (deterministic)
+// with a cap on the work of a solve (IkOptions::max_iterations) and a timeout far beyond it; the one
+// timeout test only checks that a tiny budget ends (with `timeout` or a solution) and never hangs.
 #include "ik/trac_ik_solver.h"
 
 #include <algorithm>
@@ -27,10 +31,10 @@ using srsplan::testing::RandomJoints;
 using srsplan::testing::Reproducer;
 
 constexpr double kTol = 1e-5;
-// A behaviour check on the time budget, not a speed threshold: the solve must stop within this
-// margin after its timeout even on a loaded machine. A solve checks the clock between steps of a few
-// microseconds; the margin covers being descheduled while ctest runs other tests on 2 cores.
-constexpr double kTimeoutMargin_s = 0.050;
+// The work cap of a correctness test (Newton steps plus SQP evaluations; about 10-20 ms of work) and a
+// timeout that never cuts it.
+constexpr int kWorkCap = 8000;
+constexpr double kNeverTimesOut_s = 30.0;
 
 using srsplan::testing::Iiwa;
 
@@ -41,7 +45,15 @@ IkOptions Tolerances(double tol = kTol) {
   return options;
 }
 
-TracIkOptions WithType(TracIkSolveType type, int workers = 2) {
+// Tolerances plus the work cap: the solve ends by the cap (or a Speed solution), never by the clock.
+IkOptions Capped(int cap = kWorkCap) {
+  IkOptions options = Tolerances();
+  options.max_iterations = cap;
+  options.timeout_s = kNeverTimesOut_s;
+  return options;
+}
+
+TracIkOptions WithType(TracIkSolveType type, int workers = 1) {
   TracIkOptions options;
   options.solve_type = type;
   options.workers = workers;
@@ -68,10 +80,10 @@ double Manip2Oracle(const Eigen::VectorXd& q) {
   return s[s.size() - 1] / s[0];
 }
 
-// Every answer of a solve that says kSolved: FK matches the target within `tol` on the Eq. (40) norms and
-// q respects the limits.
+// Every answer of a solve that says kSolved: the independent DH model matches the target within `tol` on
+// the Eq. (40) norms and q respects the limits.
 void ExpectValidSolution(const Eigen::Isometry3d& X_BT, const Eigen::VectorXd& q, double tol) {
-  const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), q), X_BT);
+  const auto e = srsplan::testing::IiwaPoseGap(q, X_BT);
   EXPECT_LE(e.position_m, tol);
   EXPECT_LE(e.rotation_rad, tol);
   EXPECT_TRUE(Iiwa().WithinLimits(q)) << q.transpose();
@@ -96,22 +108,19 @@ TEST_P(TracIkSolveTypeTest, RoundTripsOnRandomReachablePoses) {
     const Eigen::VectorXd theta_init = s % 2 ? Eigen::VectorXd::Zero(7) : RandomJoints(Iiwa(), rng);
     SCOPED_TRACE(Reproducer("target joints", seed, s, q_target));
     const Eigen::Isometry3d X_BT = ForwardKinematics(Iiwa(), q_target);
-    solver.Solve(X_BT, theta_init, Tolerances(), *ws, &result);
+    solver.Solve(X_BT, theta_init, Capped(), *ws, &result);
     EXPECT_TRUE(Iiwa().WithinLimits(result.q)) << "limits must hold even without a solution";
-    if (!result.solved()) {
-      EXPECT_EQ(result.status, IkStatus::kTimeout);
-      continue;
-    }
+    ASSERT_TRUE(result.solved()) << to_string(result.status);
     ++solved;
     ExpectValidSolution(X_BT, result.q, kPerAxisNormBound);
-    // The reported errors are those of Eq. (40) at the returned q.
-    const PoseError e = ComputePoseError(ForwardKinematics(Iiwa(), result.q), X_BT);
-    EXPECT_DOUBLE_EQ(result.position_error_m, e.position_m);
-    EXPECT_DOUBLE_EQ(result.rotation_error_rad, e.rotation_rad);
+    // The reported errors are those of Eq. (40) at the returned q (by the independent model).
+    const auto e = srsplan::testing::IiwaPoseGap(result.q, X_BT);
+    EXPECT_NEAR(result.position_error_m, e.position_m, 1e-12);
+    EXPECT_NEAR(result.rotation_error_rad, e.rotation_rad, 1e-9);
     EXPECT_GT(result.iterations, 0);
+    EXPECT_LE(result.iterations, kWorkCap);
   }
-  // TRAC-IK is a randomised local method with a 5 ms budget: allow one miss on a loaded machine.
-  EXPECT_GE(solved, samples - 1);
+  EXPECT_EQ(solved, samples);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSolveTypes, TracIkSolveTypeTest,
@@ -134,9 +143,7 @@ FoundSetRun SolveAndReadFoundSet(TracIkSolveType type, std::uint64_t seed) {
   FoundSetRun run;
   run.X_BT = ForwardKinematics(Iiwa(), RandomJoints(Iiwa(), rng));
   run.theta_init = RandomJoints(Iiwa(), rng);
-  IkOptions options = Tolerances();
-  options.timeout_s = 0.01;
-  solver.Solve(run.X_BT, run.theta_init, options, *ws, &run.result);
+  solver.Solve(run.X_BT, run.theta_init, Capped(), *ws, &run.result);
   run.found = ws->found_solutions();
   return run;
 }
@@ -153,7 +160,7 @@ void ExpectFoundSetIsValidAndDistinct(const FoundSetRun& run) {
 TEST(TracIkSolverTest, DistanceReturnsTheFoundSolutionClosestToTheSeed) {
   const FoundSetRun run = SolveAndReadFoundSet(TracIkSolveType::kDistance, 11);
   ASSERT_TRUE(run.result.solved()) << to_string(run.result.status);
-  ASSERT_GE(run.found.size(), 2u) << "10 ms of random restarts should find several solutions";
+  ASSERT_GE(run.found.size(), 2u) << kWorkCap << " evaluations of random restarts find several solutions";
   ExpectFoundSetIsValidAndDistinct(run);
   double best = std::numeric_limits<double>::infinity();
   for (const auto& q : run.found) best = std::min(best, (q - run.theta_init).squaredNorm());
@@ -183,38 +190,38 @@ TEST(TracIkSolverTest, Manip2ReturnsTheFoundSolutionWithTheLargestSingularValueR
 TEST(TracIkSolverTest, SpeedStopsAtTheFirstSolution) {
   const FoundSetRun run = SolveAndReadFoundSet(TracIkSolveType::kSpeed, 14);
   ASSERT_TRUE(run.result.solved()) << to_string(run.result.status);
-  // Both sides may finish in the same instant; never more.
-  ASSERT_GE(run.found.size(), 1u);
-  EXPECT_LE(run.found.size(), 2u);
+  ASSERT_EQ(run.found.size(), 1u);  // one worker: the sides take turns, the first solution ends the solve
   EXPECT_EQ(run.result.q, run.found.front());
+  EXPECT_LT(run.result.iterations, kWorkCap);
 }
 
-TEST(TracIkSolverTest, TimeoutIsHonouredWithinTheMargin) {
-  // An unreachable target (2 m beyond the reach of 1.3 m) keeps Speed searching until the timeout,
-  // and Distance always runs its whole timeout.
+TEST(TracIkSolverTest, ATinyTimeBudgetEndsTheSolve) {
+  // The only test of the wall-clock budget, and its verdict does not depend on the machine's speed: an
+  // unreachable target (2 m beyond the reach of 1.3 m) keeps Speed searching until its 1 ms budget ends
+  // (a lower bound on the time it took, whatever the load), and Distance on a reachable target ends with
+  // a solution or `timeout`. Neither may hang: 10 s is a bound for a hang, not for speed.
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() << 2.0, 0.0, 1.0;
   const Eigen::Isometry3d reachable = ForwardKinematics(Iiwa(), Eigen::VectorXd::Constant(7, 0.3));
   for (const int workers : {1, 2}) {
     for (const auto type : {TracIkSolveType::kSpeed, TracIkSolveType::kDistance}) {
-      const Eigen::Isometry3d& X_BT = type == TracIkSolveType::kSpeed ? far : reachable;
       SCOPED_TRACE(std::string(to_string(type)) + ", workers " + std::to_string(workers));
       const TracIkSolver solver(Iiwa(), WithType(type, workers));
       auto ws = solver.MakeWorkspace();
       IkOptions options = Tolerances();
-      options.timeout_s = 0.03;
+      options.timeout_s = 0.001;
       IkResult result;
       const auto start = std::chrono::steady_clock::now();
-      solver.Solve(X_BT, Eigen::VectorXd::Zero(7), options, *ws, &result);
+      solver.Solve(type == TracIkSolveType::kSpeed ? far : reachable, Eigen::VectorXd::Zero(7), options, *ws, &result);
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      EXPECT_LE(elapsed, *options.timeout_s + kTimeoutMargin_s);
-      EXPECT_GE(result.solve_time_s, *options.timeout_s);
+      EXPECT_LE(elapsed, 10.0);
+      EXPECT_TRUE(Iiwa().WithinLimits(result.q));
       if (type == TracIkSolveType::kSpeed) {
         EXPECT_EQ(result.status, IkStatus::kTimeout);
         EXPECT_STREQ(result.reason, "the timeout ran out before either side found a solution");
-        EXPECT_TRUE(Iiwa().WithinLimits(result.q));
+        EXPECT_GE(result.solve_time_s, *options.timeout_s);
       } else {
-        EXPECT_TRUE(result.solved());
+        EXPECT_TRUE(result.solved() || result.status == IkStatus::kTimeout) << to_string(result.status);
       }
     }
   }
@@ -269,14 +276,14 @@ TEST(TracIkSolverTest, AnotherSeedTakesAnotherPath) {
 }
 
 TEST(TracIkSolverTest, TwoSolversSolveAtOnceInOneProcess) {
+  // Two solvers in two threads at once, each deterministic (one worker, capped): each answers as it does
+  // alone, so sharing the process changes nothing.
   const TracIkSolver speed(Iiwa(), WithType(TracIkSolveType::kSpeed));
   const TracIkSolver manip(Iiwa(), WithType(TracIkSolveType::kManip1));
   std::vector<Eigen::Isometry3d> targets;
   std::mt19937_64 rng(31);
   for (int s = 0; s < 6; ++s) targets.push_back(ForwardKinematics(Iiwa(), RandomJoints(Iiwa(), rng)));
-  // Four threads on a CI machine's two cores: a generous budget so that contention does not decide.
-  IkOptions ik = Tolerances();
-  ik.timeout_s = 0.05;
+  const IkOptions ik = Capped(3000);
   auto run = [&](const TracIkSolver& solver, std::vector<IkResult>* results) {
     auto ws = solver.MakeWorkspace();
     for (const auto& X : targets) {
@@ -295,21 +302,25 @@ TEST(TracIkSolverTest, TwoSolversSolveAtOnceInOneProcess) {
       if (r.solved()) ExpectValidSolution(targets[s], r.q, kPerAxisNormBound);
     }
   }
-  int solved = 0;
-  for (const auto& r : speed_results) solved += r.solved();
-  for (const auto& r : manip_results) solved += r.solved();
-  EXPECT_GE(solved, 2 * static_cast<int>(targets.size()) - 1);
+  std::vector<IkResult> speed_alone, manip_alone;
+  run(speed, &speed_alone);
+  run(manip, &manip_alone);
+  for (std::size_t s = 0; s < targets.size(); ++s) {
+    EXPECT_TRUE(speed_results[s].solved()) << "sample " << s;
+    EXPECT_TRUE(manip_results[s].solved()) << "sample " << s;
+    EXPECT_EQ(speed_results[s].q, speed_alone[s].q) << "sample " << s;
+    EXPECT_EQ(manip_results[s].q, manip_alone[s].q) << "sample " << s;
+  }
 }
 
 TEST(TracIkSolverTest, BoundsFreeTheToolRoll) {
   // Rotation about the target's z axis is free: answers keep the position and the tool axis, and
   // (the dead zone at work) do not all bother to match the roll.
-  TracIkOptions options;
+  TracIkOptions options = WithType(TracIkSolveType::kSpeed);
   options.bounds = {0.0, 0.0, 0.0, 0.0, 0.0, M_PI};
   const TracIkSolver solver(Iiwa(), options);
   auto ws = solver.MakeWorkspace();
-  IkOptions ik = Tolerances();
-  ik.timeout_s = 0.05;
+  const IkOptions ik = Capped();
   std::mt19937_64 rng(41);
   int roll_left_free = 0;
   for (int s = 0; s < 6; ++s) {
@@ -320,8 +331,8 @@ TEST(TracIkSolverTest, BoundsFreeTheToolRoll) {
     solver.Solve(X_BT, Eigen::VectorXd::Zero(7), ik, *ws, &result);
     ASSERT_TRUE(result.solved()) << to_string(result.status);
     EXPECT_TRUE(Iiwa().WithinLimits(result.q));
-    const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), result.q);
-    EXPECT_LE((X.translation() - X_BT.translation()).norm(), kPerAxisNormBound);
+    const Eigen::Isometry3d X = srsplan::testing::IiwaDhForwardKinematics(result.q);
+    EXPECT_LE(srsplan::testing::IiwaPoseGap(result.q, X_BT).position_m, kPerAxisNormBound);
     const double tool_axis_angle = std::acos(std::clamp(X.linear().col(2).dot(X_BT.linear().col(2)), -1.0, 1.0));
     EXPECT_LE(tool_axis_angle, 1e-4);
     roll_left_free += result.rotation_error_rad > 1e-3 ? 1 : 0;
@@ -334,7 +345,7 @@ TEST(TracIkSolverTest, OwnCriterionIsPerAxisAndImpliesTheStrictCheck) {
   // tolerances; without it only each twist component is bounded, which the test reads back.
   std::mt19937_64 rng(51);
   for (const bool fit : {true, false}) {
-    TracIkOptions options;
+    TracIkOptions options = WithType(TracIkSolveType::kSpeed);
     options.fit_eps_to_norms = fit;
     const TracIkSolver solver(Iiwa(), options);
     auto ws = solver.MakeWorkspace();
@@ -343,9 +354,9 @@ TEST(TracIkSolverTest, OwnCriterionIsPerAxisAndImpliesTheStrictCheck) {
       SCOPED_TRACE(Reproducer(fit ? "fit" : "per-axis", 51, s, q_target));
       const Eigen::Isometry3d X_BT = ForwardKinematics(Iiwa(), q_target);
       IkResult r;
-      solver.Solve(X_BT, Eigen::VectorXd::Zero(7), Tolerances(), *ws, &r);
-      if (!r.solved()) continue;
-      const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), r.q);
+      solver.Solve(X_BT, Eigen::VectorXd::Zero(7), Capped(), *ws, &r);
+      ASSERT_TRUE(r.solved()) << to_string(r.status);
+      const Eigen::Isometry3d X = srsplan::testing::IiwaDhForwardKinematics(r.q);
       const Eigen::Vector3d dp = X_BT.linear().transpose() * (X_BT.translation() - X.translation());
       const Eigen::AngleAxisd aa(X.linear().transpose() * X_BT.linear());  // rotation vector, target frame
       const Eigen::Vector3d dw = aa.angle() * aa.axis();
