@@ -4,11 +4,13 @@ add_library(srsplan_app_core STATIC
   machine_info.cpp
   bench_ik_command.cpp
   robot_args.cpp
+  yaml_reader.cpp
   scenario_loader.cpp
   staged_directory.cpp
   run_results.cpp
   gnuplot_plots.cpp
   run_command.cpp
+  model_command.cpp
 )
 target_compile_features(srsplan_app_core PUBLIC cxx_std_17)
 target_include_directories(srsplan_app_core PUBLIC ${PROJECT_SOURCE_DIR})

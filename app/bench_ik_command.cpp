@@ -36,7 +36,14 @@ int RunBenchIk(const BenchIkArgs& args) {
   std::vector<std::unique_ptr<IkSolver>> solvers;
   std::vector<const IkSolver*> pointers;
   for (const auto& name : names) {
-    solvers.push_back(MakeSolver(name, model));
+    SolverConfig config;
+    config.name = name;
+    config.srs.structure_tolerance_m = 1e-3 * args.robot.srs_tolerance_mm;
+    try {
+      solvers.push_back(MakeSolver(config, model));
+    } catch (const ModelError& e) {
+      throw ModelError(std::string(e.what()) + RobotAdvice(e.kind(), RobotArgsContext::kCommandLine), e.kind());
+    }
     pointers.push_back(solvers.back().get());
   }
 
@@ -110,6 +117,7 @@ int RunBenchIk(const BenchIkArgs& args) {
     nlohmann::json j;
     j["machine"] = machine;
     j["robot"] = model.source_name();
+    j["srs_tolerance_mm"] = args.robot.srs_tolerance_mm;
     j["samples"] = report.samples;
     j["tol"] = report.tol;
     j["seed"] = args.seed;

@@ -7,7 +7,10 @@
 #include <CLI/CLI.hpp>
 
 #include "app/bench_ik_command.h"
+#include "app/model_command.h"
 #include "app/run_command.h"
+#include "app/scenario_loader.h"
+#include "ik/solver_registry.h"
 #include "ik/robot_model.h"
 
 namespace {
@@ -18,6 +21,16 @@ void AddRobotOptions(CLI::App* cmd, srsplan::app::RobotArgs* robot) {
   cmd->add_option("--tip", robot->tip_link, "Tip link of the chain (default: the single leaf)");
   cmd->add_option("--package-path", robot->package_path,
                   "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
+  cmd->add_option("--srs-tolerance-mm", robot->srs_tolerance_mm,
+                  "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+std::string DefaultList() {
+  std::string out;
+  for (const auto& name : srsplan::DefaultBenchmarkSolvers()) out += (out.empty() ? "" : ",") + name;
+  return out;
 }
 
 }  // namespace
@@ -35,7 +48,9 @@ int main(int argc, char** argv) {
   bench_ik_cmd->add_option("--tol", bench_ik.tol, "Strict tolerance: position (m) and rotation (rad)")
       ->capture_default_str();
   bench_ik_cmd->add_option("--seed", bench_ik.seed, "Random seed of the targets")->capture_default_str();
-  bench_ik_cmd->add_option("--solvers", bench_ik.solvers, "Comma-separated solvers (default: kdl,srs,srs_exact,srs_fallback,srs_exact_fallback,tracik)");
+  bench_ik_cmd->add_option("--solvers", bench_ik.solvers,
+                           "Comma-separated solvers: " + srsplan::SolverNameList() + " (default: " +
+                               DefaultList() + ")");
   bench_ik_cmd->add_option("--seed-policy", bench_ik.seed_policy, "Initial joints: zeros, mid or random")
       ->check(CLI::IsMember({"zeros", "mid", "random"}))
       ->capture_default_str();
@@ -54,6 +69,21 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", run.force, "Replace an existing results folder (only once the run succeeded)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress display");
 
+  srsplan::app::ModelArgs model;
+  CLI::App* model_cmd = app.add_subcommand("model", "Print a robot description: chain, SRS check, meshes");
+  model_cmd->add_option("urdf", model.robot.urdf, "The robot's URDF")->required();
+  model_cmd->add_option("--base", model.robot.base_link, "Base link of the chain (default: the URDF's root)");
+  model_cmd->add_option("--tip", model.robot.tip_link, "Tip link of the chain (default: the single leaf)");
+  model_cmd->add_option("--package-path", model.robot.package_path,
+                        "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
+  model_cmd->add_option("--srs-tolerance-mm", model.robot.srs_tolerance_mm,
+                        "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  model_cmd->add_option("--json", model.json_path, "Write the report as JSON to this file (- for standard output)");
+
+  CLI::App* reference_cmd = app.add_subcommand("reference", "Print the scenario file reference (every field, its default)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -63,6 +93,11 @@ int main(int argc, char** argv) {
   try {
     if (bench_ik_cmd->parsed()) return srsplan::app::RunBenchIk(bench_ik);
     if (run_cmd->parsed()) return srsplan::app::RunScenario(run);
+    if (model_cmd->parsed()) return srsplan::app::RunModel(model);
+    if (reference_cmd->parsed()) {
+      std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
+      return 0;
+    }
   } catch (const srsplan::ModelError& e) {
     std::fprintf(stderr, "srsplan: error: %s\n", e.what());
     return 1;

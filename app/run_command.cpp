@@ -38,8 +38,7 @@ std::vector<std::string> SplitList(const std::string& list) {
   return out;
 }
 
-std::string Describe(const Scenario& s) {
-  const auto& p = s.path;
+std::string Describe(const Scenario& s, const planner::CartesianPath& p) {
   char buf[256];
   if (p.closed) {
     std::snprintf(buf, sizeof buf, "%d points (%d cycles of %d + the closing point)", p.size(), p.cycles,
@@ -48,54 +47,45 @@ std::string Describe(const Scenario& s) {
     std::snprintf(buf, sizeof buf, "%d points (open path: no drift)", p.size());
   }
   char tol[128];
-  std::snprintf(tol, sizeof tol, ", tolerances %g m / %g rad", s.ik.position_tolerance_m, s.ik.rotation_tolerance_rad);
-  return std::string(planner::TaskKind(s.task)) + ", " + buf + tol;
+  std::snprintf(tol, sizeof tol, ", tolerances %g m / %g rad", s.spec.ik.position_tolerance_m,
+                s.spec.ik.rotation_tolerance_rad);
+  return std::string(planner::TaskKind(s.spec.task)) + ", " + buf + tol;
 }
 
 void PrintTable(const std::string& heading, const std::vector<SolverOutcome>& outcomes) {
   std::printf("%s\n", heading.c_str());
-  std::printf("  %-16s %11s %10s %11s %5s %12s %13s %10s %9s %9s %9s\n", "solver", "drift_rad", "max_pos_m",
-              "max_rot_rad", "fail", "elbow_max_mm", "elbow_path_mm", "w_avg", "mean_us", "median_us", "p99_us");
+  std::printf("  %-16s %11s %10s %11s %5s %6s %12s %13s %10s %9s %9s %9s\n", "solver", "drift_rad", "max_pos_m",
+              "max_rot_rad", "fail", "strict", "elbow_max_mm", "elbow_path_mm", "w_avg", "mean_us", "median_us", "p99_us");
   for (const auto& o : outcomes) {
     const auto& m = o.metrics;
     char drift[32] = "-";
     if (m.final_drift_rad) std::snprintf(drift, sizeof drift, "%.3e", *m.final_drift_rad);
-    std::printf("  %-16s %11s %10.2e %11.2e %5d %12.3f %13.1f %10.4e %9.1f %9.1f %9.1f\n", o.label.c_str(), drift,
-                m.max_position_error_m, m.max_rotation_error_rad, m.failures, m.elbow_max_displacement_mm,
-                m.elbow_path_length_mm, m.w_avg, m.solve_time.mean_us, m.solve_time.median_us, m.solve_time.p99_us);
+    std::printf("  %-16s %11s %10.2e %11.2e %5d %6d %12.3f %13.1f %10.4e %9.1f %9.1f %9.1f\n", o.label.c_str(), drift,
+                m.max_position_error_m, m.max_rotation_error_rad, m.failures, m.strict_failures,
+                m.elbow_max_displacement_mm, m.elbow_path_length_mm, m.w_avg, m.solve_time.mean_us,
+                m.solve_time.median_us, m.solve_time.p99_us);
   }
 }
 
-// Solves one run with each of its solvers.
-std::vector<SolverOutcome> Solve(const Scenario& s, bool show_progress) {
-  std::vector<SolverOutcome> outcomes;
+// Runs one scenario through the pipeline; input errors only the run can find name the file and field.
+planner::RunResults Solve(const Scenario& s, bool show_progress) {
   const std::string run = s.run_name.empty() ? s.name : s.run_name;
-  for (const auto& entry : s.solvers) {
-    std::unique_ptr<IkSolver> solver;
-    try {
-      solver = MakeSolver(entry.config, *s.model);
-    } catch (const std::invalid_argument& e) {
-      throw ScenarioError(s.file + ": solvers." + entry.label + ": " + e.what());
-    }
-    planner::PathRunOptions options;
-    options.ik = s.ik;
-    if (show_progress) {
-      const int step = std::max(1, s.path.size() / 200);
-      options.progress = [&run, &entry, step](int done, int total) {
-        if (done % step == 0 || done == total) {
-          std::fprintf(stderr, "\r  %s  %-16s %7d / %d", run.c_str(), entry.label.c_str(), done, total);
-          if (done == total) std::fprintf(stderr, "\r\033[K");
-          std::fflush(stderr);
-        }
-      };
-    }
-    SolverOutcome o;
-    o.label = entry.label;
-    o.solution = planner::SolvePath(*solver, s.path, s.initial_joints, options);
-    o.metrics = planner::ComputePathMetrics(*s.model, s.path, o.solution);
-    outcomes.push_back(std::move(o));
+  planner::RunProgress progress;
+  if (show_progress) {
+    progress = [&run](const std::string&, const std::string& label, int done, int total) {
+      const int step = std::max(1, total / 200);
+      if (done % step == 0 || done == total) {
+        std::fprintf(stderr, "\r  %s  %-16s %7d / %d", run.c_str(), label.c_str(), done, total);
+        if (done == total) std::fprintf(stderr, "\r\033[K");
+        std::fflush(stderr);
+      }
+    };
   }
-  return outcomes;
+  try {
+    return planner::RunPipeline(s.spec, planner::DefaultRunSteps(), progress);
+  } catch (const planner::RunSpecError& e) {
+    throw ScenarioError(s.file + ": " + e.field() + ": " + e.what());
+  }
 }
 
 nlohmann::json SolversJson(const std::vector<SolverOutcome>& outcomes) {
@@ -105,33 +95,38 @@ nlohmann::json SolversJson(const std::vector<SolverOutcome>& outcomes) {
 }
 
 // Writes one run's files into `dir` and returns its metrics.json object.
-nlohmann::json WriteRun(const Scenario& s, const std::vector<SolverOutcome>& outcomes, const fs::path& dir,
+nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
                         const std::string& machine) {
+  const auto& outcomes = results.solvers;
+  const planner::CartesianPath& path = results.path;
   fs::create_directories(dir);
   for (const auto& o : outcomes) {
-    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, s.path, o));
+    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
   }
-  if (s.path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
+  if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
   nlohmann::json j;
   j["scenario"] = s.name;
   j["description"] = s.description;
   j["file"] = s.file;
-  j["task"] = planner::TaskKind(s.task);
-  j["points"] = s.path.size();
-  j["points_per_cycle"] = s.path.points_per_cycle;
-  j["cycles"] = s.path.cycles;
-  j["closed"] = s.path.closed;
-  j["drift_measured_at"] = s.path.closed ? kDriftMeasuredAt : "not measured: the path is open";
-  j["tolerances"] = {{"position_m", s.ik.position_tolerance_m}, {"rotation_rad", s.ik.rotation_tolerance_rad}};
-  j["initial_joints_urdf"] = std::vector<double>(s.initial_joints.data(), s.initial_joints.data() + s.initial_joints.size());
+  j["task"] = planner::TaskKind(s.spec.task);
+  j["points"] = path.size();
+  j["points_per_cycle"] = path.points_per_cycle;
+  j["cycles"] = path.cycles;
+  j["closed"] = path.closed;
+  j["drift_measured_at"] = path.closed ? kDriftMeasuredAt : "not measured: the path is open";
+  j["tolerances"] = {{"position_m", s.spec.ik.position_tolerance_m}, {"rotation_rad", s.spec.ik.rotation_tolerance_rad}};
+  const Eigen::VectorXd& q_init = s.spec.initial_joints;
+  j["initial_joints_urdf"] = std::vector<double>(q_init.data(), q_init.data() + q_init.size());
   j["machine"] = machine;
   // The robot as loaded, so that results can be re-read with the same model (srsplan report).
   j["robot"] = {{"urdf", fs::absolute(s.robot.urdf).lexically_normal().string()},
                 {"base_link", s.model->base_link()},
                 {"tip_link", s.model->tip_link()},
-                {"package_path", s.robot.package_path}};
+                {"package_path", s.robot.package_path},
+                {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
+  // The registered name of the solver that ran under each label (its name(), from the registry).
   nlohmann::json names = nlohmann::json::object();
-  for (const auto& e : s.solvers) names[e.label] = e.config.name;
+  for (const auto& o : outcomes) names[o.label] = o.solver_name;
   j["solver_names"] = names;
   j["solvers"] = SolversJson(outcomes);
   WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
@@ -140,8 +135,8 @@ nlohmann::json WriteRun(const Scenario& s, const std::vector<SolverOutcome>& out
     spec.title = s.run_name.empty() ? s.name : s.run_name;
     for (const auto& o : outcomes) spec.labels.push_back(o.label);
     spec.num_joints = s.model->num_joints();
-    spec.closed = s.path.closed;
-    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.task);
+    spec.closed = path.closed;
+    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task);
     WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
   }
   return j;
@@ -159,7 +154,7 @@ int RunScenario(const RunArgs& args) {
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
   const std::string machine = MachineDescription();
 
-  std::vector<std::vector<SolverOutcome>> results;
+  std::vector<planner::RunResults> results;
   nlohmann::json sweep_runs = nlohmann::json::array();
   std::vector<fs::path> plot_dirs;
   for (const Scenario& s : plan.runs) {
@@ -170,7 +165,7 @@ int RunScenario(const RunArgs& args) {
     if (plan.sweep) {
       sweep_runs.push_back({{"dir", s.run_name},
                             {"scenario", s.name},
-                            {"position_tolerance_m", s.ik.position_tolerance_m},
+                            {"position_tolerance_m", s.spec.ik.position_tolerance_m},
                             {"solvers", metrics["solvers"]}});
     }
   }
@@ -198,7 +193,7 @@ int RunScenario(const RunArgs& args) {
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const Scenario& s = plan.runs[i];
     const std::string name = s.run_name.empty() ? s.name : s.run_name;
-    PrintTable(name + ": " + Describe(s), results[i]);
+    PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
   }
   std::printf("results: %s\n", staged.target().string().c_str());
   for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());

@@ -72,6 +72,7 @@ nlohmann::json SolverMetricsJson(const planner::PathMetrics& m) {
   j["max_position_error_m"] = m.max_position_error_m;
   j["max_rotation_error_rad"] = m.max_rotation_error_rad;
   j["failures"] = m.failures;
+  j["strict_failures"] = m.strict_failures;
   j["elbow_max_displacement_mm"] = m.elbow_max_displacement_mm;
   j["elbow_path_length_mm"] = m.elbow_path_length_mm;
   j["w_avg"] = m.w_avg;

@@ -9,15 +9,11 @@
 #include "planner/cartesian_task.h"
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
+#include "planner/run_pipeline.h"
 
 namespace srsplan::app {
 
-/** One solver's outcome on a run: its label, the answers and their figures. */
-struct SolverOutcome {
-  std::string label;
-  planner::PathSolution solution;
-  planner::PathMetrics metrics;
-};
+using planner::SolverOutcome;
 
 /** 1-based columns of trajectory_<label>.csv, for the plot script. */
 struct TrajectoryColumns {

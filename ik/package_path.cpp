@@ -58,7 +58,11 @@ std::vector<std::string> PackagePathFromEnvironment() {
 
 std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_directory,
                                           const std::vector<std::string>& package_path,
-                                          std::vector<std::string>* tried) {
+                                          std::vector<std::string>* tried, bool* package_found) {
+  if (package_found) *package_found = false;
+  auto found_package = [&] {
+    if (package_found) *package_found = true;
+  };
   auto attempt = [&](const fs::path& p) -> bool {
     if (tried) tried->push_back(p.string());
     return IsFile(p);
@@ -74,17 +78,22 @@ std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::str
     const fs::path rest = rest_all.substr(slash + 1);
     for (const std::string& d : package_path) {
       const fs::path dir(d);
+      std::error_code ec_name;
+      if (fs::is_directory(dir / name, ec_name)) found_package();
       if (attempt(dir / name / rest)) return (dir / name / rest).string();
-      if (IsPackage(dir, name) && attempt(dir / rest)) return (dir / rest).string();
+      if (IsPackage(dir, name)) {
+        found_package();
+        if (attempt(dir / rest)) return (dir / rest).string();
+      }
       std::error_code ec;
       if (fs::is_directory(dir, ec)) {
         // Advance with error codes: an unreadable entry ends the scan instead of throwing.
         for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
           const fs::path& sub = it->path();
           std::error_code ec_sub;
-          if (fs::is_directory(sub, ec_sub) && sub.filename() != name && ManifestName(sub) == name &&
-              attempt(sub / rest)) {
-            return (sub / rest).string();
+          if (fs::is_directory(sub, ec_sub) && sub.filename() != name && ManifestName(sub) == name) {
+            found_package();
+            if (attempt(sub / rest)) return (sub / rest).string();
           }
         }
       }
@@ -94,7 +103,10 @@ std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::str
       std::error_code ec;
       fs::path dir = fs::weakly_canonical(fs::absolute(urdf_directory, ec), ec);
       for (; !dir.empty(); dir = dir.parent_path()) {
-        if (IsPackage(dir, name) && attempt(dir / rest)) return (dir / rest).string();
+        if (IsPackage(dir, name)) {
+          found_package();
+          if (attempt(dir / rest)) return (dir / rest).string();
+        }
         if (dir == dir.parent_path()) break;
       }
     }

@@ -14,11 +14,12 @@ namespace srsplan {
  *    `urdf_directory`, nearest first, that are package NAME.
  *  - `file:///abs/path`: the absolute path.
  *  - anything else: a path, relative to `urdf_directory` unless absolute.
- * Returns std::nullopt when no existing file is found; `tried` (if given) receives the candidates.
+ * Returns std::nullopt when no existing file is found; `tried` (if given) receives the candidates and
+ * `package_found` (if given) whether a folder of package NAME was found at all.
  */
 std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::string& urdf_directory,
                                           const std::vector<std::string>& package_path,
-                                          std::vector<std::string>* tried = nullptr);
+                                          std::vector<std::string>* tried = nullptr, bool* package_found = nullptr);
 
 /** Splits a colon-separated list of directories (as in ROS_PACKAGE_PATH), dropping empty entries. */
 std::vector<std::string> SplitSearchPath(const std::string& colon_separated);

@@ -9,11 +9,27 @@
 
 namespace srsplan {
 
+/** What kind of problem a ModelError reports, for callers that add advice in their own terms (the
+ *  command line's options, a scenario file's fields). */
+enum class ModelErrorKind {
+  kOther,
+  kMeshNotFound,  ///< a mesh URI resolved to no file (the message lists every path tried)
+  kPackageNotFound,  ///< a package:// URI names a package found in no folder searched
+  kAmbiguousTip,  ///< no tip link given and the tree has several leaf links (the message lists them)
+  kXacro,         ///< the file is xacro, not URDF: it must be expanded first
+  kSrsOffset,     ///< axes that must meet miss each other by more than the SRS tolerance
+};
+
 /** Raised when a robot description cannot be loaded or does not fit what is asked of it.
  *  The message names the file, the element and what was expected. */
 class ModelError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ModelError(const std::string& what, ModelErrorKind kind = ModelErrorKind::kOther)
+      : std::runtime_error(what), kind_(kind) {}
+  ModelErrorKind kind() const { return kind_; }
+
+ private:
+  ModelErrorKind kind_;
 };
 
 /** Kind of a movable joint of the chain. Fixed joints are folded into the transforms. */

@@ -119,6 +119,21 @@ class UrdfChainBuilder {
     }
   }
 
+  // Why a mesh URI resolved to no file, with every path tried.
+  std::string NotFoundDetail(const std::string& uri, const std::vector<std::string>& tried, bool package_found) const {
+    const std::string kPackage = "package://";
+    std::string out = "file not found";
+    if (uri.rfind(kPackage, 0) == 0 && !package_found) {
+      const std::string rest = uri.substr(kPackage.size());
+      const std::string name = rest.substr(0, rest.find('/'));
+      if (name.empty() || rest.find('/') == std::string::npos) return "malformed package:// URI (expected package://NAME/path)";
+      out = "package '" + name + "' not found in the package path (" +
+            (options_.package_path.empty() ? std::string("no folders given") : JoinNames(options_.package_path)) +
+            ") nor in a folder above the URDF";
+    }
+    return out + (tried.empty() ? std::string(" (no candidate path)") : "; tried " + JoinNames(tried));
+  }
+
   std::vector<std::string> LinkNames() const {
     std::vector<std::string> names;
     for (const auto& [n, l] : urdf_.links_) names.push_back(n);
@@ -137,8 +152,9 @@ class UrdfChainBuilder {
     if (leaves.size() != 1) {
       std::sort(leaves.begin(), leaves.end());
       throw ModelError(source_ + ": the tree below '" + base->name + "' has " +
-                       std::to_string(leaves.size()) + " leaf links (" + JoinNames(leaves) +
-                       "); choose the tip link by name");
+                           std::to_string(leaves.size()) + " leaf links (" + JoinNames(leaves) +
+                           "); choose the tip link by name",
+                       ModelErrorKind::kAmbiguousTip);
     }
     return leaves.front();
   }
@@ -175,13 +191,16 @@ class UrdfChainBuilder {
           s.mesh_uri = mesh.filename;
           s.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
           std::vector<std::string> tried;
-          auto path = ResolveMeshUri(mesh.filename, dir_, options_.package_path, &tried);
+          bool package_found = false;
+          auto path = ResolveMeshUri(mesh.filename, dir_, options_.package_path, &tried, &package_found);
           if (path) {
             s.mesh_path = *path;
           } else if (options_.require_meshes) {
-            std::string where = tried.empty() ? std::string("not a resolvable URI") : "tried " + JoinNames(tried);
             throw ModelError(source_ + ": link '" + link.name + "' " + (collision ? "collision" : "visual") +
-                             " mesh '" + mesh.filename + "': file not found (" + where + ")");
+                                 " mesh '" + mesh.filename + "': " + NotFoundDetail(mesh.filename, tried, package_found),
+                             mesh.filename.rfind("package://", 0) == 0 && !package_found
+                                 ? ModelErrorKind::kPackageNotFound
+                                 : ModelErrorKind::kMeshNotFound);
           }
           break;
         }
@@ -239,6 +258,13 @@ RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const RobotMod
 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& source_name,
                                       const std::string& base_directory, const RobotModelOptions& options) {
+  // xacro is a macro language over URDF: urdfdom would read its unexpanded macros as an empty robot.
+  const bool xacro_name = source_name.size() >= 6 && source_name.compare(source_name.size() - 6, 6, ".xacro") == 0;
+  if (xacro_name || urdf_xml.find("xmlns:xacro") != std::string::npos || urdf_xml.find("<xacro:") != std::string::npos) {
+    throw ModelError(source_name + ": this is a xacro file, not a URDF: expand it first, e.g. `xacro " + source_name +
+                         " > robot.urdf` (ROS's xacro tool), and load the result",
+                     ModelErrorKind::kXacro);
+  }
   // tinyxml2 first: it reports where malformed XML breaks, which urdfdom does not.
   tinyxml2::XMLDocument doc;
   if (doc.Parse(urdf_xml.c_str(), urdf_xml.size()) != tinyxml2::XML_SUCCESS) {

@@ -44,7 +44,7 @@ Vec3 SwivelReference(const Vec3& u) {
 }  // namespace
 
 SrsSolver::SrsSolver(const RobotModel& model, SrsSolverOptions options)
-    : model_(model), options_(std::move(options)), srs_(ExtractSrsStructure(model)) {
+    : model_(model), options_(std::move(options)), srs_(ExtractSrsStructure(model, options_.structure_tolerance_m)) {
   auto check_q = [&](const Eigen::VectorXd& q, const char* what) {
     if (q.size() != 7 || !q.allFinite()) {
       throw ModelError(std::string("SRS solver option ") + what + ": expected 7 finite joint angles");

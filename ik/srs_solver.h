@@ -14,6 +14,11 @@ namespace srsplan {
 struct SrsSolverOptions {
   /** Initial state q0 of the first mapping h (Section 2.1); unset = zeros, as in the paper. */
   std::optional<Eigen::VectorXd> q0;
+  /** How far axes that must meet may miss each other for the arm to count as SRS (m;
+   *  ExtractSrsStructure). A vendor description whose axes miss by a fraction of a millimetre can be
+   *  accepted with a larger value; the IK then works on the idealised arm and its answers miss the
+   *  URDF's FK by up to about that offset, which FK-checked errors show. */
+  double structure_tolerance_m{1e-4};
   /** Tolerance eps_1 of the filters of Eq. (14). */
   double eps1{1e-3};
   /** Stopping tolerance eps_tol of h, ||P4'' - P_nt|| (m), also the bound of E (Eq. 39); unset = the

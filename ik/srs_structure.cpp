@@ -166,19 +166,22 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
   const Eigen::Vector3d S = MeetingPoint(axis[0], axis[1], axis[2], &r_shoulder);
   if (r_shoulder > tolerance_m) {
     throw ModelError(src + ": not an SRS arm: the axes of joints " + joint_names(0, 1, 2) +
-                     " miss a common shoulder point by " + Mm(r_shoulder) + " (tolerance " + Mm(tolerance_m) + ")");
+                     " miss a common shoulder point by " + Mm(r_shoulder) + " (tolerance " + Mm(tolerance_m) + ")",
+                     ModelErrorKind::kSrsOffset);
   }
   const Eigen::Vector3d W = MeetingPoint(axis[4], axis[5], axis[6], &r_wrist);
   if (r_wrist > tolerance_m) {
     throw ModelError(src + ": not an SRS arm: the axes of joints " + joint_names(4, 5, 6) +
-                     " miss a common wrist point by " + Mm(r_wrist) + " (tolerance " + Mm(tolerance_m) + ")");
+                     " miss a common wrist point by " + Mm(r_wrist) + " (tolerance " + Mm(tolerance_m) + ")",
+                     ModelErrorKind::kSrsOffset);
   }
   const Eigen::Vector3d E = MeetingPoint(axis[2], axis[3], axis[4], &r_elbow);
   if (r_elbow > tolerance_m) {
     throw ModelError(src + ": not an SRS arm: the axis of joint '" + model.joint(3).name +
                      "' misses the arm line of joints '" + model.joint(2).name + "' and '" +
                      model.joint(4).name + "' by " + Mm(r_elbow) + " (tolerance " + Mm(tolerance_m) +
-                     "); the elbow must lie on both");
+                     "); the elbow must lie on both",
+                     ModelErrorKind::kSrsOffset);
   }
   // The paper's zero configuration is the straight arm (Section 3: 0P_i = [0, 0, sum l_n]).
   const double off_e = DistanceToLine(E, axis[0]);
@@ -186,7 +189,8 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
   if (std::max(off_e, off_w) > tolerance_m) {
     throw ModelError(src + ": not an SRS arm in the paper's zero configuration: at q = 0 the elbow and "
                      "wrist are " + Mm(std::max(off_e, off_w)) + " off the axis of joint '" +
-                     model.joint(0).name + "'; srsplan needs the arm straight at q = 0");
+                     model.joint(0).name + "'; srsplan needs the arm straight at q = 0",
+                     ModelErrorKind::kSrsOffset);
   }
   if ((W - S).norm() < 10 * tolerance_m || (E - S).norm() < tolerance_m || (W - E).norm() < tolerance_m) {
     throw ModelError(src + ": not an SRS arm: shoulder, elbow and wrist points coincide");
@@ -231,6 +235,10 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
     throw ModelError(src + ": not an SRS arm: the shoulder must lie above the base and the tip beyond the "
                      "wrist along the arm (l1 = " + Mm(srs.l1) + ", l4 = " + Mm(srs.l4) + ")");
   }
+  srs.shoulder_offset_m = r_shoulder;
+  srs.elbow_offset_m = r_elbow;
+  srs.wrist_offset_m = r_wrist;
+  srs.straight_offset_m = std::max(off_e, off_w);
   srs.max_offset_m = std::max({r_shoulder, r_elbow, r_wrist, off_e, off_w});
   const Eigen::Isometry3d X_C70 = PaperForwardKinematics(srs, Eigen::Matrix<double, 7, 1>::Zero());
   srs.X_7T = X_C70.inverse() * X_CT0;

@@ -32,7 +32,10 @@ struct SrsStructure {
   /** Pose of the model's tip in the paper's frame 7 (constant; identity rotation when the tip frame is
    *  aligned with the base at q = 0 and sits on axis 7). */
   Eigen::Isometry3d X_7T{Eigen::Isometry3d::Identity()};
-  /** Largest distance by which axes that should meet miss each other (m), for reports. */
+  /** By how much axes that should meet miss each other (m), for reports: axes 1-3 the shoulder point,
+   *  axes 5-7 the wrist point, joint 4's axis the arm line of joints 3 and 5, and the elbow and wrist off
+   *  joint 1's axis at q = 0 (the arm must be straight there); the largest of them. */
+  double shoulder_offset_m{0}, elbow_offset_m{0}, wrist_offset_m{0}, straight_offset_m{0};
   double max_offset_m{0};
 
   /** Maps URDF joint angles onto the paper's convention and back (the map is its own inverse). */

@@ -320,6 +320,7 @@ void CheckOptions(const TracIkOptions& o) {
     if (!(o.bounds[i] >= 0.0)) fail("bounds[" + std::to_string(i) + "]", "a number >= 0", o.bounds[i]);
   }
   if (o.workers != 1 && o.workers != 2) fail("workers", "1 or 2", o.workers);
+  if (o.max_work && *o.max_work <= 0) fail("max_work", "a positive number", *o.max_work);
 }
 
 }  // namespace
@@ -517,7 +518,8 @@ void TracIkSolver::Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const E
   }
   s.theta_init = theta_init;
   s.deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  s.max_evaluations = options.max_iterations ? *options.max_iterations : -1;
+  const std::optional<int> cap = options.max_iterations ? options.max_iterations : options_.max_work;
+  s.max_evaluations = cap ? *cap : -1;
   s.speed = options_.solve_type == TracIkSolveType::kSpeed;
   s.stop.store(false);
   s.cap_reached.store(false);

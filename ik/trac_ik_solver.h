@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct TracIkOptions {
   /** 1: both sides interleaved in the calling thread (deterministic). 2: the SQP side on one persistent
    *  helper thread owned by the workspace, the Newton side in the calling thread. */
   int workers{2};
+  /** Cap on the work of one solve (Newton steps plus SQP objective evaluations), a budget that does not
+   *  depend on the machine's speed; unset = none (the timeout alone). IkOptions::max_iterations
+   *  overrides it. */
+  std::optional<int> max_work;
 };
 
 class TracIkSolver;

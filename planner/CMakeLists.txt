@@ -6,6 +6,7 @@ add_library(srsplan_planner
   path_metrics.cpp
   reach_check.cpp
   statistics.cpp
+  run_pipeline.cpp
 )
 add_library(srsplan::planner ALIAS srsplan_planner)
 target_compile_features(srsplan_planner PUBLIC cxx_std_17)

@@ -22,7 +22,8 @@ Eigen::Vector3d ElbowPoint(const RobotModel& model, const Eigen::Ref<const Eigen
   return frames[kElbowFrame].translation();
 }
 
-PathMetrics ComputePathMetrics(const RobotModel& model, const CartesianPath& path, const PathSolution& solution) {
+PathMetrics ComputePathMetrics(const RobotModel& model, const CartesianPath& path, const PathSolution& solution,
+                               const IkOptions& tolerances) {
   if (solution.points.size() != path.X_BT.size()) {
     throw std::invalid_argument("ComputePathMetrics: " + std::to_string(solution.points.size()) + " results for " +
                                 std::to_string(path.X_BT.size()) + " path points");
@@ -62,7 +63,12 @@ PathMetrics ComputePathMetrics(const RobotModel& model, const CartesianPath& pat
     sum_us += times_us.back();
     m.max_position_error_m = std::max(m.max_position_error_m, p.position_error_m);
     m.max_rotation_error_rad = std::max(m.max_rotation_error_rad, p.rotation_error_rad);
-    if (p.status != IkStatus::kSolved || !model.WithinLimits(p.q, 1e-9)) ++m.failures;
+    const bool inside = model.WithinLimits(p.q, 1e-9);
+    if (p.status != IkStatus::kSolved || !inside) ++m.failures;
+    if (!inside || !(p.position_error_m <= tolerances.position_tolerance_m) ||
+        !(p.rotation_error_rad <= tolerances.rotation_tolerance_rad)) {
+      ++m.strict_failures;
+    }
     const Eigen::Vector3d elbow = ElbowPoint(model, p.q);
     m.elbow_m.push_back(elbow);
     m.elbow_max_displacement_mm = std::max(m.elbow_max_displacement_mm, 1e3 * (elbow - elbow0).norm());

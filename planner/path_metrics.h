@@ -37,8 +37,13 @@ struct PathMetrics {
   SolveTimeStats solve_time;
   double max_position_error_m{0.0};
   double max_rotation_error_rad{0.0};
-  /** Points whose status is not kSolved or whose joints leave the limits (by more than 1e-9 rad). */
+  /** Points whose status is not kSolved or whose joints leave the limits (by more than 1e-9 rad): the
+   *  solver's own verdict. */
   int failures{0};
+  /** Points that fail srsplan's strict check: FK-checked position error above the position tolerance,
+   *  rotation angle above the rotation tolerance, or joints outside the limits (by more than 1e-9 rad),
+   *  whatever the solver said (a TRAC-IK answer inside its per-axis box can fail it). */
+  int strict_failures{0};
   /** The elbow point (origin of joint 4's frame): largest distance from where it is at point 0, and the
    *  length of the polyline through all its positions (mm). */
   double elbow_max_displacement_mm{0.0};
@@ -53,8 +58,9 @@ struct PathMetrics {
 /** The elbow point of an SRS arm at q, in the base frame: the origin of joint 4's frame (index 3). */
 Eigen::Vector3d ElbowPoint(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
-/** Computes the figures of `solution` on `path`. Precondition: one result per path point and at least
- *  4 joints. */
-PathMetrics ComputePathMetrics(const RobotModel& model, const CartesianPath& path, const PathSolution& solution);
+/** Computes the figures of `solution` on `path`, the strict check at `tolerances`. Precondition: one
+ *  result per path point and at least 4 joints. */
+PathMetrics ComputePathMetrics(const RobotModel& model, const CartesianPath& path, const PathSolution& solution,
+                               const IkOptions& tolerances = {});
 
 }  // namespace srsplan::planner

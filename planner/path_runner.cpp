@@ -1,6 +1,5 @@
 #include "planner/path_runner.h"
 
-#include "ik/kinematics.h"
 
 namespace srsplan::planner {
 
@@ -17,19 +16,16 @@ PathSolution SolvePath(const IkSolver& solver, const CartesianPath& path,
   for (int i = 0; i < total; ++i) {
     const Eigen::Isometry3d& X_BT = path.X_BT[static_cast<std::size_t>(i)];
     solver.Solve(X_BT, seed, options.ik, *workspace, &result);
-    PathPointResult point;
-    point.status = result.status;
-    point.q = result.q;
+    PathPointResult point = result;
     if (point.q.size() != model.num_joints() || !point.q.allFinite()) {
       // A solver must return a full, finite joint vector; record the seed rather than garbage.
       point.q = seed;
-      if (point.status == IkStatus::kSolved) point.status = IkStatus::kInvalidInput;
+      if (point.status == IkStatus::kSolved) {
+        point.status = IkStatus::kInvalidInput;
+        point.reason = "the solver returned no full, finite joint vector";
+      }
     }
-    const PoseError error = ComputePoseError(ForwardKinematics(model, point.q), X_BT);
-    point.position_error_m = error.position_m;
-    point.rotation_error_rad = error.rotation_rad;
-    point.iterations = result.iterations;
-    point.solve_time_s = result.solve_time_s;
+    FillPoseError(model, X_BT, &point);
     if (point.status == IkStatus::kSolved) seed = point.q;
     solution.points.push_back(std::move(point));
     if (options.progress) options.progress(i + 1, total);

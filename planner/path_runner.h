@@ -11,18 +11,10 @@
 
 namespace srsplan::planner {
 
-/** What one solver returned for one path point. Errors are Eq. (40) re-computed by the model's FK at
- *  q, independently of what the solver reported. */
-struct PathPointResult {
-  IkStatus status{IkStatus::kNoConvergence};
-  /** Joint angles in the URDF convention (rad), as returned (the solver's best iterate on failure). */
-  Eigen::VectorXd q;
-  double position_error_m{0.0};
-  double rotation_error_rad{0.0};
-  int iterations{0};
-  /** Wall-clock time of the Solve call as the solver measured it (s). */
-  double solve_time_s{0.0};
-};
+/** What one solver returned for one path point: its IkResult, with q replaced by the seed when the
+ *  solver returned no full, finite joint vector, and the errors of Eq. (40) re-computed by the model's FK
+ *  at q, independently of what the solver reported. */
+using PathPointResult = IkResult;
 
 /** A solver's answers for every point of a path, in path order. */
 struct PathSolution {

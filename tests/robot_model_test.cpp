@@ -206,6 +206,11 @@ TEST(RobotModel, AmbiguousLeavesAreAnErrorListingThem) {
   EXPECT_THAT(message, HasSubstr("2 leaf links"));
   EXPECT_THAT(message, HasSubstr("'camera_link', 'iiwa_flange'"));
   EXPECT_THAT(message, HasSubstr("choose the tip link by name"));
+  try {
+    RobotModel::FromUrdfFile((dir / "two_leaves.urdf").string(), IiwaMeshOptions());
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.kind(), ModelErrorKind::kAmbiguousTip);
+  }
 
   // Naming the tip resolves the ambiguity; the camera then rides on body 3.
   RobotModelOptions options = IiwaMeshOptions();
@@ -297,6 +302,56 @@ TEST(RobotModel, MissingMeshNamesTheLinkAndTheUri) {
                                [&](const Shape& s) { return s.mesh_uri == uri; });
   ASSERT_NE(it, model.shapes().end());
   EXPECT_TRUE(it->mesh_path.empty());
+}
+
+TEST(RobotModel, UnknownPackageListsTheFoldersSearched) {
+  // The package appears nowhere: not in the package path, not above the URDF (written to a temp dir).
+  ScopedTempDir dir("urdf");
+  const std::string uri = "package://no_such_package/meshes/link_3.stl";
+  const std::string text = ReplaceOnce(IiwaText(), "package://iiwa14_description/meshes/collision/link_3.stl", uri);
+  const auto path = dir / "unknown_package.urdf";
+  WriteText(path, text);
+  RobotModelOptions options = IiwaMeshOptions();
+  options.package_path = {(dir / "a").string(), srsplan::testing::MeshesDir()};
+  try {
+    RobotModel::FromUrdfFile(path.string(), options);
+    ADD_FAILURE() << "expected ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.kind(), ModelErrorKind::kPackageNotFound);
+    EXPECT_THAT(e.what(), HasSubstr("collision mesh '" + uri + "': package 'no_such_package' not found in the package "
+                                    "path ('" + (dir / "a").string() + "', '" + srsplan::testing::MeshesDir() +
+                                    "') nor in a folder above the URDF"));
+    EXPECT_THAT(e.what(), HasSubstr("tried '" + (dir / "a/no_such_package/meshes/link_3.stl").string()));
+  }
+  options.package_path.clear();
+  try {
+    RobotModel::FromUrdfFile(path.string(), options);
+    ADD_FAILURE() << "expected ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("package 'iiwa14_description' not found in the package path (no folders given)"));
+  }
+}
+
+TEST(RobotModel, XacroIsRecognisedAndMustBeExpandedFirst) {
+  ScopedTempDir dir("urdf");
+  const std::string xacro = R"(<?xml version="1.0"?>
+<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="link_m" params="n"><link name="${n}"/></xacro:macro>
+  <xacro:link_m n="world"/>
+</robot>
+)";
+  for (const char* name : {"arm.urdf.xacro", "arm.urdf"}) {
+    SCOPED_TRACE(name);
+    const auto path = dir / name;
+    WriteText(path, xacro);
+    try {
+      RobotModel::FromUrdfFile(path.string());
+      ADD_FAILURE() << "expected ModelError";
+    } catch (const ModelError& e) {
+      EXPECT_EQ(e.kind(), ModelErrorKind::kXacro);
+      EXPECT_THAT(e.what(), HasSubstr(path.string() + ": this is a xacro file, not a URDF: expand it first"));
+    }
+  }
 }
 
 TEST(RobotModel, MissingRelativeMeshNamesThePathTried) {

@@ -16,6 +16,13 @@ using srsplan::testing::WriteText;
 
 std::string Robot() { return "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n"; }
 
+// The run's path, as the pipeline's first step makes it from the loaded spec.
+planner::CartesianPath Path(const Scenario& s) {
+  planner::RunResults results;
+  planner::MakePathStep()->Run(s.spec, &results, {});
+  return results.path;
+}
+
 const char* kCircleBody =
     "initial_joints: {values: [0.526, -0.609, 0, -1.431, 0, -1.102, 0.526], convention: paper}\n"
     "solvers: {kdl: {}, tracik: {}, srs: {}}\n"
@@ -50,27 +57,27 @@ TEST_F(LoaderTest, DefaultsAreTheDocumentedOnes) {
   EXPECT_FALSE(plan.sweep);
   const Scenario& s = plan.runs[0];
   EXPECT_EQ(s.name, "circle");  // the file name
-  EXPECT_EQ(s.ik.position_tolerance_m, 1e-6);
-  EXPECT_EQ(s.ik.rotation_tolerance_rad, 1e-6);
+  EXPECT_EQ(s.spec.ik.position_tolerance_m, 1e-6);
+  EXPECT_EQ(s.spec.ik.rotation_tolerance_rad, 1e-6);
   EXPECT_TRUE(s.plots);
-  const auto& c = std::get<planner::CircleTask>(s.task);
+  const auto& c = std::get<planner::CircleTask>(s.spec.task);
   EXPECT_EQ(c.plane, planner::Plane::kXY);
   EXPECT_EQ(c.direction, planner::Turn::kCounterClockwise);
   EXPECT_FALSE(c.center_direction);
   EXPECT_EQ(c.points_per_cycle, 100);
   EXPECT_EQ(c.cycles, 1);
-  EXPECT_EQ(s.path.size(), 101);
-  ASSERT_EQ(s.solvers.size(), 3u);
-  EXPECT_EQ(s.solvers[0].label, "kdl");
-  EXPECT_EQ(s.solvers[0].config.name, "kdl");
-  EXPECT_EQ(s.solvers[0].config.kdl.max_iterations, 100);
-  EXPECT_FALSE(s.solvers[0].config.kdl.eps);
-  EXPECT_EQ(s.solvers[1].config.name, "tracik");
-  EXPECT_DOUBLE_EQ(s.solvers[1].config.tracik.timeout_s, 0.005);
-  EXPECT_EQ(s.solvers[1].config.tracik.seed, 2059518174u);
-  EXPECT_EQ(s.solvers[1].config.tracik.workers, 2);
-  const SrsSolverOptions& srs = s.solvers[2].config.srs;
-  EXPECT_EQ(s.solvers[2].config.name, "srs");
+  EXPECT_EQ(Path(s).size(), 101);
+  ASSERT_EQ(s.spec.solvers.size(), 3u);
+  EXPECT_EQ(s.spec.solvers[0].label, "kdl");
+  EXPECT_EQ(s.spec.solvers[0].config.name, "kdl");
+  EXPECT_EQ(s.spec.solvers[0].config.kdl.max_iterations, 100);
+  EXPECT_FALSE(s.spec.solvers[0].config.kdl.eps);
+  EXPECT_EQ(s.spec.solvers[1].config.name, "tracik");
+  EXPECT_DOUBLE_EQ(s.spec.solvers[1].config.tracik.timeout_s, 0.005);
+  EXPECT_EQ(s.spec.solvers[1].config.tracik.seed, 2059518174u);
+  EXPECT_EQ(s.spec.solvers[1].config.tracik.workers, 2);
+  const SrsSolverOptions& srs = s.spec.solvers[2].config.srs;
+  EXPECT_EQ(s.spec.solvers[2].config.name, "srs");
   EXPECT_FALSE(srs.q0);
   EXPECT_EQ(srs.eps1, 1e-3);
   EXPECT_EQ(srs.epsilon_tol_m, 1e-6);
@@ -83,25 +90,25 @@ TEST_F(LoaderTest, DefaultsAreTheDocumentedOnes) {
   const auto screw = Load(Robot() +
                           "initial_joints: [0.527, -0.609, 0, 1.430, 0, -1.102, -3.0]\n"
                           "solvers: {kdl: {}}\ntask: {kind: screw, theta7_range_rad: [-3.0, 1.714]}\n");
-  const auto& t = std::get<planner::ScrewTask>(screw.runs[0].task);
+  const auto& t = std::get<planner::ScrewTask>(screw.runs[0].spec.task);
   EXPECT_EQ(t.pitch_m, 0.001);
   EXPECT_EQ(t.lift_m, 0.002);
   EXPECT_EQ(t.strokes, 2);
   EXPECT_EQ(t.screw_points, 250);
   EXPECT_EQ(t.reset_points, 164);
-  EXPECT_EQ(screw.runs[0].path.size(), 664);
+  EXPECT_EQ(Path(screw.runs[0]).size(), 664);
 }
 
 TEST_F(LoaderTest, PaperConventionFlipsTheiiwasTheta4) {
   const Scenario s = std::move(Load(Robot() + kCircleBody).runs[0]);
   Eigen::VectorXd expected(7);
   expected << 0.526, -0.609, 0, 1.431, 0, -1.102, 0.526;
-  EXPECT_EQ(s.initial_joints, expected);
+  EXPECT_EQ(s.spec.initial_joints, expected);
   const Scenario u = std::move(Load(Robot() +
                                     "initial_joints: {values: [0.526, -0.609, 0, 1.431, 0, -1.102, 0.526]}\n"
                                     "solvers: {kdl: {}}\ntask: {kind: circle, radius_m: 0.14}\n")
                                    .runs[0]);
-  EXPECT_EQ(u.initial_joints, expected);
+  EXPECT_EQ(u.spec.initial_joints, expected);
 }
 
 TEST_F(LoaderTest, OptionsReachTheSolvers) {
@@ -120,20 +127,20 @@ TEST_F(LoaderTest, OptionsReachTheSolvers) {
                                  "outputs: {plots: false}\n");
   const Scenario& s = plan.runs[0];
   EXPECT_EQ(s.name, "opts");
-  EXPECT_EQ(s.ik.position_tolerance_m, 1e-5);
-  EXPECT_EQ(s.ik.rotation_tolerance_rad, 1e-7);
+  EXPECT_EQ(s.spec.ik.position_tolerance_m, 1e-5);
+  EXPECT_EQ(s.spec.ik.rotation_tolerance_rad, 1e-7);
   EXPECT_FALSE(s.plots);
-  EXPECT_EQ(s.path.size(), 61);
-  ASSERT_EQ(s.solvers.size(), 5u);
-  EXPECT_EQ(s.solvers[0].config.kdl.max_iterations, 50);
-  EXPECT_EQ(*s.solvers[0].config.kdl.eps, 1e-7);
-  EXPECT_EQ(s.solvers[1].label, "tracik");
-  EXPECT_EQ(s.solvers[1].config.name, "tracik_distance");
-  EXPECT_DOUBLE_EQ(s.solvers[1].config.tracik.timeout_s, 0.015);
-  EXPECT_EQ(s.solvers[1].config.tracik.seed, 3u);
-  EXPECT_EQ(s.solvers[1].config.tracik.workers, 1);
-  EXPECT_EQ(s.solvers[2].config.name, "tracik_manip1");
-  const SolverConfig& srs = s.solvers[3].config;
+  EXPECT_EQ(Path(s).size(), 61);
+  ASSERT_EQ(s.spec.solvers.size(), 5u);
+  EXPECT_EQ(s.spec.solvers[0].config.kdl.max_iterations, 50);
+  EXPECT_EQ(*s.spec.solvers[0].config.kdl.eps, 1e-7);
+  EXPECT_EQ(s.spec.solvers[1].label, "tracik");
+  EXPECT_EQ(s.spec.solvers[1].config.name, "tracik_distance");
+  EXPECT_DOUBLE_EQ(s.spec.solvers[1].config.tracik.timeout_s, 0.015);
+  EXPECT_EQ(s.spec.solvers[1].config.tracik.seed, 3u);
+  EXPECT_EQ(s.spec.solvers[1].config.tracik.workers, 1);
+  EXPECT_EQ(s.spec.solvers[2].config.name, "tracik_manip1");
+  const SolverConfig& srs = s.spec.solvers[3].config;
   EXPECT_EQ(srs.name, "srs_fallback");
   ASSERT_TRUE(srs.srs.q0);
   EXPECT_EQ((*srs.srs.q0)[3], 0.2);
@@ -143,9 +150,9 @@ TEST_F(LoaderTest, OptionsReachTheSolvers) {
   EXPECT_EQ(srs.srs.max_iterations, 500);
   EXPECT_TRUE(srs.srs.omit_from_distance[6]);
   EXPECT_FALSE(srs.srs.omit_from_distance[0]);
-  EXPECT_EQ(s.solvers[4].label, "srs_tight");
-  EXPECT_EQ(s.solvers[4].config.name, "srs_exact");
-  EXPECT_TRUE(s.solvers[4].config.srs.exact_fixed_point);
+  EXPECT_EQ(s.spec.solvers[4].label, "srs_tight");
+  EXPECT_EQ(s.spec.solvers[4].config.name, "srs_exact");
+  EXPECT_TRUE(s.spec.solvers[4].config.srs.exact_fixed_point);
 }
 
 TEST_F(LoaderTest, UrdfIsRelativeToTheScenarioFile) {
@@ -162,9 +169,9 @@ TEST_F(LoaderTest, SetOverridesFieldsBeforeValidation) {
   options.set = {"task.cycles=3", "task.points_per_cycle=10", "solvers.kdl={max_iterations: 7}",
                  "initial_joints.values.6=0.5"};
   const Scenario s = std::move(Load(Robot() + kCircleBody, options).runs[0]);
-  EXPECT_EQ(s.path.size(), 31);
-  EXPECT_EQ(s.solvers[0].config.kdl.max_iterations, 7);
-  EXPECT_EQ(s.initial_joints[6], 0.5);
+  EXPECT_EQ(Path(s).size(), 31);
+  EXPECT_EQ(s.spec.solvers[0].config.kdl.max_iterations, 7);
+  EXPECT_EQ(s.spec.initial_joints[6], 0.5);
   options.set = {"task.radius_m=-0.1"};
   EXPECT_NE(Error(Robot() + kCircleBody, options).find("circle.yaml: task.radius_m: expected a positive number, got -0.1"),
             std::string::npos);
@@ -176,10 +183,10 @@ TEST_F(LoaderTest, SolverSelection) {
   LoadOptions options;
   options.solvers = {"srs", "srs_exact"};
   const Scenario s = std::move(Load(Robot() + kCircleBody, options).runs[0]);
-  ASSERT_EQ(s.solvers.size(), 2u);
-  EXPECT_EQ(s.solvers[0].label, "srs");
-  EXPECT_EQ(s.solvers[1].label, "srs_exact");  // not in the file: a known solver with its defaults
-  EXPECT_EQ(s.solvers[1].config.name, "srs_exact");
+  ASSERT_EQ(s.spec.solvers.size(), 2u);
+  EXPECT_EQ(s.spec.solvers[0].label, "srs");
+  EXPECT_EQ(s.spec.solvers[1].label, "srs_exact");  // not in the file: a known solver with its defaults
+  EXPECT_EQ(s.spec.solvers[1].config.name, "srs_exact");
   options.solvers = {"fancy"};
   EXPECT_NE(Error(Robot() + kCircleBody, options).find("--solvers: 'fancy' is neither a solver of"), std::string::npos);
 }
@@ -199,11 +206,11 @@ TEST_F(LoaderTest, SweepRunsEveryScenarioAtEveryTolerance) {
   EXPECT_EQ(plan.runs[0].run_name, "circle_tol_1e-03");
   EXPECT_EQ(plan.runs[1].run_name, "circle_tol_1e-06");
   EXPECT_EQ(plan.runs[2].run_name, "square_tol_1e-03");
-  EXPECT_EQ(plan.runs[0].ik.position_tolerance_m, 1e-3);
+  EXPECT_EQ(plan.runs[0].spec.ik.position_tolerance_m, 1e-3);
   for (const auto& run : plan.runs) {
-    ASSERT_EQ(run.solvers.size(), 1u);  // the sweep's solvers replace the files'
-    EXPECT_EQ(run.solvers[0].label, "srs");
-    EXPECT_EQ(run.solvers[0].config.srs.epsilon_tol_m, run.ik.position_tolerance_m);
+    ASSERT_EQ(run.spec.solvers.size(), 1u);  // the sweep's solvers replace the files'
+    EXPECT_EQ(run.spec.solvers[0].label, "srs");
+    EXPECT_EQ(run.spec.solvers[0].config.srs.epsilon_tol_m, run.spec.ik.position_tolerance_m);
   }
   const std::string bad = Write("bad_sweep.yaml", "sweep: {scenarios: [circle.yaml], position_tolerance_m: [0]}\n");
   try {
@@ -225,15 +232,15 @@ TEST_F(LoaderTest, WaypointsAndJointLine) {
                                     "    - {position_m: [-0.5, -0.2, 0.4], rpy_rad: [3.14159, 0, 0]}\n"
                                     "    - {position_m: [-0.4, -0.2, 0.4], quaternion_wxyz: [0, 1, 0, 0]}\n")
                                    .runs[0]);
-  EXPECT_EQ(w.path.size(), 7);
-  EXPECT_TRUE(w.path.closed);
+  EXPECT_EQ(Path(w).size(), 7);
+  EXPECT_TRUE(Path(w).closed);
   const Scenario j = std::move(Load(Robot() +
                                     "initial_joints: [0, 0, 0, 0, 0, 0, 0]\nsolvers: {kdl: {}}\n"
                                     "task: {kind: joint_line, points: 5, to: {values: [0.144, -0.027, 2.805, "
                                     "-0.869, 1.610, 0.112, 1.649], convention: paper}}\n")
                                    .runs[0]);
-  EXPECT_EQ(j.path.size(), 5);
-  EXPECT_EQ(std::get<planner::JointLineTask>(j.task).q_to[3], 0.869);
+  EXPECT_EQ(Path(j).size(), 5);
+  EXPECT_EQ(std::get<planner::JointLineTask>(j.spec.task).q_to[3], 0.869);
 }
 
 // One case per kind of mistake: the file, the field and what was expected.
@@ -302,8 +309,6 @@ TEST_F(LoaderTest, EveryMistakeNamesTheFileTheFieldAndWhatWasExpected) {
                  "task: {kind: circle, radius_m: 0.1}\n",
        "initial_joints.values[3]: expected a value inside the limits of joint 4 'iiwa_joint_4' [-2.0944, 2.0944] rad, "
        "got -2.5 (2.5 in the URDF convention)"},
-      {"unreachable path", base + "task: {kind: circle, radius_m: 0.5, center_direction: [-1, 0, 0]}\n",
-       "m is out of the arm's reach: its wrist point would be "},
       {"screw range start", base + "task: {kind: screw, theta7_range_rad: [-3.0, 1.714]}\n",
        "task.theta7_range_rad[0]: expected the initial joints' theta7 (0.526), got -3"},
       {"screw range limit", base + "task: {kind: screw, theta7_range_rad: [0.526, 3.2]}\n",

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "ik/solver_registry.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -55,12 +56,11 @@ std::size_t Lines(const fs::path& file) {
 void ExpectDriftResult(const std::string& scenario) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "out";
-  // TRAC-IK on one thread with a budget it never needs (Speed returns at its first solution, tens of
-  // microseconds here): ctest runs other tests beside this one, and a 5 ms budget squeezed by them
-  // would turn machine load into failed points. The drift is measured either way.
+  // TRAC-IK on one thread with a work cap and a time budget it never reaches (Speed returns at its first
+  // solution): the machine's load cannot change an answer, so the verdict cannot depend on it.
   const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario(scenario) + "' --out '" + out.string() +
                                            "' --set outputs.plots=false --set solvers.tracik.workers=1"
-                                           " --set solvers.tracik.timeout_ms=1000");
+                                           " --set solvers.tracik.timeout_ms=600000 --set solvers.tracik.max_work=20000");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "no progress or warnings when stderr is not a terminal";
   const nlohmann::json m = Metrics(out);
@@ -121,10 +121,12 @@ TEST(ScenarioRun, ToleranceSweepKeepsSrsDriftFreeAtEveryTolerance) {
 TEST(ScenarioRun, ScrewingMovesTheSrsElbowAtMostOneMillimetre) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "screw";
-  // Shortened: 80 + 50 + 80 points and a 2 ms TRAC-IK budget instead of 250 + 164 + 250 at 15 ms.
+  // Shortened: 80 + 50 + 80 points; TRAC-IK Distance on one thread capped by work (1500 Newton steps and
+  // SQP evaluations per point) instead of 15 ms of wall clock, so the answers do not depend on the load.
   const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + out.string() +
                                            "' --set outputs.plots=false --set task.screw_points=80"
-                                           " --set task.reset_points=50 --set solvers.tracik_distance.timeout_ms=2");
+                                           " --set task.reset_points=50"
+                                           " --set 'solvers.tracik_distance={timeout_ms: 600000, max_work: 1500, workers: 1}'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   const auto m = Metrics(out);
@@ -245,6 +247,32 @@ TEST(ScenarioRun, BadScenarioFilesFailWithTheirMessageAndLeaveNothingBehind) {
     for (const auto& e : fs::directory_iterator(tmp.path())) entries.push_back(e.path().filename().string());
     EXPECT_EQ(entries, std::vector<std::string>{"circle.yaml"}) << "no results, staging or parent folder left behind";
   }
+}
+
+TEST(ScenarioRun, EveryRegisteredSolverNameRoundTripsIntoMetrics) {
+  // metrics.json's solver_names says which registered solver ran under each label: every name under its
+  // own label, and options that turn a name into another configuration say so.
+  ScopedTempDir tmp("scenario_run");
+  const std::string robot = "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n";
+  std::string solvers = "solvers:\n";
+  for (const std::string& name : {"kdl", "srs", "srs_exact", "srs_fallback", "srs_exact_fallback", "tracik",
+                                  "tracik_distance", "tracik_manip1", "tracik_manip2"}) {
+    solvers += "  " + name + ": " +
+               (name.rfind("tracik", 0) == 0 ? "{workers: 1, max_work: 300, timeout_ms: 600000}" : "{}") + "\n";
+  }
+  solvers += "  both: {solver: srs_exact, fallback: true}\n  plain: {solver: srs_exact_fallback, exact_fixed_point: false, "
+             "fallback: false}\n";
+  WriteText(tmp / "names.yaml", robot +
+                                    "initial_joints: {values: [0.526, -0.609, 0, -1.431, 0, -1.102, 0.526], convention: paper}\n" +
+                                    solvers + "task: {kind: circle, radius_m: 0.05, points_per_cycle: 4}\n"
+                                              "outputs: {plots: false}\n");
+  const fs::path out = tmp / "out";
+  const Cli r = RunSrsplan(tmp.path(), "run '" + (tmp / "names.yaml").string() + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto names = Metrics(out).at("solver_names");
+  for (const std::string& name : SolverNames()) EXPECT_EQ(names.at(name).get<std::string>(), name);
+  EXPECT_EQ(names.at("both").get<std::string>(), "srs_exact_fallback");
+  EXPECT_EQ(names.at("plain").get<std::string>(), "srs");
 }
 
 TEST(ScenarioRun, CommandLineMistakes) {

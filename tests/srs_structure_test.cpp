@@ -80,7 +80,11 @@ TEST(SrsStructure, PaperSection31InitialJointsMapOntoTheRealArm) {
   EXPECT_DOUBLE_EQ(q[3], 1.431);
   EXPECT_TRUE(Iiwa().WithinLimits(q));
   const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q);
-  EXPECT_LE((X.translation() - Eigen::Vector3d(-0.516, -0.300, 0.398)).norm(), 2e-3) << X.translation().transpose();
+  // Where the flange is, by the tests' own DH product of the real arm (the real arm's convention).
+  Eigen::VectorXd q_real(7);
+  q_real << 0.526, -0.609, 0.0, 1.431, 0.0, -1.102, 0.526;
+  EXPECT_LE((X.translation() - srsplan::testing::IiwaDhForwardKinematics(q_real).translation()).norm(), 1e-12)
+      << X.translation().transpose();
   EXPECT_GT(X.linear().col(2).dot(Eigen::Vector3d(0, 0, -1)), 0.9999) << "flange z " << X.linear().col(2).transpose();
 
   // Read in the URDF convention as written, theta4 = -1.431 does not point down.
@@ -255,7 +259,9 @@ TEST(SrsStructure, NegatedJointFourAxisFlipsItsSign) {
   Eigen::Matrix<double, 7, 1> theta_init;
   theta_init << 0.526, -0.609, 0.0, -1.431, 0.0, -1.102, 0.526;
   const Eigen::Isometry3d X = ForwardKinematics(model, srs.FromPaper(theta_init));
-  EXPECT_LE((X.translation() - Eigen::Vector3d(-0.516, -0.300, 0.398)).norm(), 2e-3);
+  Eigen::VectorXd q_real(7);
+  q_real << 0.526, -0.609, 0.0, 1.431, 0.0, -1.102, 0.526;  // the real arm's convention (Section 4.1)
+  EXPECT_LE((X.translation() - srsplan::testing::IiwaDhForwardKinematics(q_real).translation()).norm(), 1e-12);
 }
 
 TEST(SrsStructure, BentZeroConfigurationIsNotSrs) {
