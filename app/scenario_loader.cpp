@@ -363,6 +363,24 @@ planner::Turn ReadTurn(const Doc& doc, const YAML::Node& n, const std::string& f
 
 Field<TaskBuild> KindField() { return {"kind", "required", "", nullptr, "a task kind"}; }
 
+// Fields shared by the closed planar paths (circle, square).
+template <class T>
+Field<TaskBuild> PlaneField(const char* meaning) {
+  return {"plane", planner::to_string(T{}.plane), meaning,
+          [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).plane = ReadPlane(c.doc, n, f); }};
+}
+template <class T>
+Field<TaskBuild> DirectionField(const char* meaning) {
+  return {"direction", planner::to_string(T{}.direction), meaning,
+          [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).direction = ReadTurn(c.doc, n, f); }};
+}
+template <class T>
+Field<TaskBuild> CyclesField(const char* meaning) {
+  return {"cycles", Int(T{}.cycles), meaning, [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
+            As<T>(b).cycles = static_cast<int>(internal::Integer(c.doc, n, f, 1));
+          }};
+}
+
 const Section<TaskBuild>& CircleSection() {
   using T = planner::CircleTask;
   static const Section<TaskBuild> s{{
@@ -370,8 +388,7 @@ const Section<TaskBuild>& CircleSection() {
       {"radius_m", "required", "> 0",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).radius_m = internal::Positive(c.doc, n, f); },
        "a positive number"},
-      {"plane", planner::to_string(T{}.plane), "`xy`, `yz` or `zx` (normal +z, +x, +y)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).plane = ReadPlane(c.doc, n, f); }},
+      PlaneField<T>("`xy`, `yz` or `zx` (normal +z, +x, +y)"),
       {"center_direction", "e2 of the plane (+y for xy)", "unit vector from the start to the centre, in the plane",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
          const Eigen::Vector3d d = internal::Vector3(c.doc, n, f);
@@ -382,16 +399,12 @@ const Section<TaskBuild>& CircleSection() {
          }
          As<T>(b).center_direction = d.normalized();
        }},
-      {"direction", planner::to_string(T{}.direction), "`ccw` or `cw`, seen from the normal's tip (from above for xy)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).direction = ReadTurn(c.doc, n, f); }},
+      DirectionField<T>("`ccw` or `cw`, seen from the normal's tip (from above for xy)"),
       {"points_per_cycle", Int(T{}.points_per_cycle), "≥ 3",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
          As<T>(b).points_per_cycle = static_cast<int>(internal::Integer(c.doc, n, f, 3));
        }},
-      {"cycles", Int(T{}.cycles), "≥ 1",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
-         As<T>(b).cycles = static_cast<int>(internal::Integer(c.doc, n, f, 1));
-       }},
+      CyclesField<T>("≥ 1"),
   }};
   return s;
 }
@@ -403,20 +416,15 @@ const Section<TaskBuild>& SquareSection() {
       {"side_m", "required", "> 0; starts at a corner; ccw edges +e1, +e2, −e1, −e2 (+x, +y, −x, −y)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).side_m = internal::Positive(c.doc, n, f); },
        "a positive number"},
-      {"plane", planner::to_string(T{}.plane), "as for the circle",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).plane = ReadPlane(c.doc, n, f); }},
-      {"direction", planner::to_string(T{}.direction), "as for the circle",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).direction = ReadTurn(c.doc, n, f); }},
+      PlaneField<T>("as for the circle"),
+      DirectionField<T>("as for the circle"),
       {"points_per_cycle", Int(T{}.points_per_cycle), "a multiple of 4 (every corner is a point)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
          const long long p = internal::Integer(c.doc, n, f, 4);
          if (p % 4 != 0) c.doc.Fail(f, "expected a multiple of 4, got " + internal::Describe(n));
          As<T>(b).points_per_cycle = static_cast<int>(p);
        }},
-      {"cycles", Int(T{}.cycles), "≥ 1",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
-         As<T>(b).cycles = static_cast<int>(internal::Integer(c.doc, n, f, 1));
-       }},
+      CyclesField<T>("≥ 1"),
   }};
   return s;
 }
@@ -503,10 +511,7 @@ const Section<TaskBuild>& WaypointsSection() {
          }
        },
        "a list of poses"},
-      {"cycles", Int(T{}.cycles), "the list is visited `cycles` times; the path closes at the first pose",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
-         As<T>(b).cycles = static_cast<int>(internal::Integer(c.doc, n, f, 1));
-       }},
+      CyclesField<T>("the list is visited `cycles` times; the path closes at the first pose"),
   }};
   return s;
 }

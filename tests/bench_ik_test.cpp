@@ -199,27 +199,9 @@ TEST(IkBenchmark, SeedPolicyNames) {
   EXPECT_STREQ(to_string(SeedPolicy::kRandom), "random");
 }
 
-// Runs the srsplan executable with `args` (ROS_PACKAGE_PATH unset, so the caller's environment does
-// not change the outcome); stdout and stderr go to files in `dir`.
-struct CliRun {
-  int exit_code{-1};
-  std::string out;
-  std::string err;
-};
+using srsplan::testing::CliRun;
 
-CliRun RunCli(const ScopedTempDir& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt";
-  const fs::path err = dir / "stderr.txt";
-  const std::string command = std::string("env -u ROS_PACKAGE_PATH '") + SRSPLAN_BINARY + "' " + args + " >'" +
-                              out.string() + "' 2>'" +
-                              err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadText(out);
-  run.err = ReadText(err);
-  return run;
-}
+CliRun RunCli(const ScopedTempDir& dir, const std::string& args) { return srsplan::testing::RunSrsplan(dir.path(), args); }
 
 TEST(BenchIkCommand, WritesTheJsonReport) {
   ScopedTempDir dir("cli");

@@ -323,6 +323,76 @@ TEST_F(LoaderTest, EveryMistakeNamesTheFileTheFieldAndWhatWasExpected) {
   }
 }
 
+TEST_F(LoaderTest, NewFieldsReachTheSpec) {
+  const Scenario s = std::move(Load(Robot() +
+                                    "initial_joints: [0.526, -0.609, 0, 1.431, 0, -1.102, 0.526]\n"
+                                    "solvers:\n"
+                                    "  tracik: {max_work: 1234, workers: 1}\n"
+                                    "  srs: {coupled_sum_2pi_shifts: false}\n"
+                                    "  both: {solver: srs_exact, fallback: true}\n"
+                                    "task: {kind: circle, radius_m: 0.1}\n")
+                                   .runs[0]);
+  EXPECT_EQ(*s.spec.solvers[0].config.tracik.max_work, 1234);
+  EXPECT_FALSE(s.spec.solvers[1].config.srs.coupled_sum_2pi_shifts);
+  EXPECT_EQ(s.spec.solvers[2].config.name, "srs_exact_fallback");
+  EXPECT_DOUBLE_EQ(s.spec.srs_tolerance_m, 1e-4);  // robot.srs_tolerance_mm's default, 0.1 mm
+  const Scenario t = std::move(Load("robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + ", srs_tolerance_mm: 0.5}\n" +
+                                    kCircleBody)
+                                   .runs[0]);
+  EXPECT_DOUBLE_EQ(t.spec.srs_tolerance_m, 5e-4);
+  EXPECT_DOUBLE_EQ(t.spec.solvers[2].config.srs.structure_tolerance_m, 5e-4);
+  EXPECT_NE(Error(Robot() + "initial_joints: [0, 0, 0, 0, 0, 0, 0]\nsolvers: {tracik: {max_work: 0}}\n"
+                            "task: {kind: circle, radius_m: 0.1}\n")
+                .find("solvers.tracik.max_work: expected a positive integer, got 0"),
+            std::string::npos);
+}
+
+TEST_F(LoaderTest, TheSrsIkOnANonSrsArmIsAnErrorSayingHowToAcceptIt) {
+  // Joint 2 moved 0.436 mm sideways, as in a vendor description: KDL still runs, the SRS IK is refused
+  // at its solver entry with the offset and the field that accepts it.
+  const std::string urdf = (dir_ / "vendor.urdf").string();
+  WriteText(urdf, srsplan::testing::ReplaceOnce(srsplan::testing::ReadText(srsplan::testing::IiwaUrdfPath()),
+                                                R"(<origin xyz="0 0 0.2025" rpy="0 0 0"/>)",
+                                                R"(<origin xyz="0.000436 0 0.2025" rpy="0 0 0"/>)"));
+  const std::string robot = "robot: {urdf: vendor.urdf, package_path: [" + srsplan::testing::MeshesDir() + "]}\n";
+  const std::string body = "initial_joints: [0.526, -0.609, 0, 1.431, 0, -1.102, 0.526]\ntask: {kind: circle, radius_m: 0.1}\n";
+  EXPECT_EQ(Load(robot + "solvers: {kdl: {}}\n" + body).runs[0].spec.solvers.size(), 1u);
+  const std::string message = Error(robot + "solvers: {kdl: {}, srs: {}}\n" + body);
+  EXPECT_NE(message.find("circle.yaml: solvers.srs: the SRS IK needs an SRS arm: "), std::string::npos) << message;
+  EXPECT_NE(message.find("0.436 mm (tolerance 0.100 mm)"), std::string::npos) << message;
+  EXPECT_NE(message.find("robot.srs_tolerance_mm"), std::string::npos) << message;
+  const std::string accepted = "robot: {urdf: vendor.urdf, srs_tolerance_mm: 0.5, package_path: [" +
+                               srsplan::testing::MeshesDir() + "]}\n";
+  EXPECT_EQ(Load(accepted + "solvers: {kdl: {}, srs: {}}\n" + body).runs[0].spec.solvers.size(), 2u);
+}
+
+TEST_F(LoaderTest, AnUnreachablePathIsThePipelinesErrorNamingTheTask) {
+  const Scenario s = std::move(Load(Robot() + "initial_joints: [0.526, -0.609, 0, 1.431, 0, -1.102, 0.526]\n"
+                                              "solvers: {kdl: {}}\n"
+                                              "task: {kind: circle, radius_m: 0.5, center_direction: [-1, 0, 0]}\n")
+                                   .runs[0]);
+  try {
+    Path(s);
+    ADD_FAILURE() << "expected RunSpecError";
+  } catch (const planner::RunSpecError& e) {
+    EXPECT_EQ(e.field(), "task");
+    EXPECT_NE(std::string(e.what()).find("m is out of the arm's reach: its wrist point would be "), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ScenarioReference, TheReadmeTableIsTheFieldTable) {
+  // The README's "Scenario file reference" is generated from the loader's field table (srsplan
+  // reference prints it); this keeps the two from drifting apart.
+  const std::string readme = srsplan::testing::ReadText(SRSPLAN_SOURCE_DIR "/README.md");
+  const std::string begin = "<!-- scenario-reference:begin (srsplan reference) -->\n";
+  const std::string end = "<!-- scenario-reference:end -->";
+  const auto a = readme.find(begin), b = readme.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), ScenarioReferenceMarkdown());
+}
+
 TEST_F(LoaderTest, UnreadableFile) {
   try {
     LoadScenarioPlan((dir_ / "missing.yaml").string());

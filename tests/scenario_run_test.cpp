@@ -26,24 +26,8 @@ using srsplan::testing::WriteText;
 
 std::string Scenario(const std::string& name) { return SRSPLAN_SOURCE_DIR "/scenarios/" + name; }
 
-struct Cli {
-  int exit_code{-1};
-  std::string out, err;
-};
-
-// Runs `srsplan ARGS` with stdout and stderr captured to files in `dir` (so stderr is not a terminal).
-Cli RunSrsplan(const fs::path& dir, const std::string& args, const std::string& env = "") {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = env + "'" SRSPLAN_BINARY "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Cli r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadText(out);
-  r.err = ReadText(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+using Cli = srsplan::testing::CliRun;
+using srsplan::testing::RunSrsplan;
 
 nlohmann::json Metrics(const fs::path& dir) { return nlohmann::json::parse(ReadText(dir / "metrics.json")); }
 

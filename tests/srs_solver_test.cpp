@@ -35,6 +35,13 @@ IkOptions Tolerance(double tol) {
   return o;
 }
 
+// The exact-fixed-point solver the projection-style tests below use.
+SrsSolver ExactSolver() {
+  SrsSolverOptions options;
+  options.exact_fixed_point = true;
+  return SrsSolver(Iiwa(), options);
+}
+
 class SrsSolverTest : public ::testing::TestWithParam<bool> {};  // param: exact fixed point
 
 TEST_P(SrsSolverTest, RandomReachableTargetsMeetEq40AndLimits) {
@@ -431,9 +438,7 @@ TEST(SrsSolverInitialState, SwivelAngleAgreesWithTheJointFrames) {
 TEST(SrsSolverInitialState, SolveFromItsOwnStateReturnsTheConfiguration) {
   // On the manifold, SolveFrom(InitialStateFromJoints(q), FK(q), theta_init = q) keeps q's elbow (h starts
   // at its own limit point) and q's branch (g's nearest candidate): the answer is q.
-  SrsSolverOptions options;
-  options.exact_fixed_point = true;
-  const SrsSolver solver(Iiwa(), options);
+  const SrsSolver solver = ExactSolver();
   auto ws = solver.MakeWorkspace();
   std::mt19937_64 rng(62);
   int solved = 0;
@@ -451,9 +456,7 @@ TEST(SrsSolverInitialState, SolveFromItsOwnStateReturnsTheConfiguration) {
 }
 
 TEST(SrsSolverInitialState, InitialStateFromSwivelPutsTheElbowAtThatSwivel) {
-  SrsSolverOptions options;
-  options.exact_fixed_point = true;
-  const SrsSolver solver(Iiwa(), options);
+  const SrsSolver solver = ExactSolver();
   auto ws = solver.MakeWorkspace();
   std::mt19937_64 rng(63);
   std::uniform_real_distribution<double> swivel(-M_PI, M_PI);
@@ -481,9 +484,7 @@ TEST(SrsSolverInitialState, SolveFromANearbyStateStaysNearby) {
   // starting from x's own state the answer stays near q (no jump of branch or swivel). Away from the
   // singular bends only: with theta_2, theta_4 or theta_6 near zero the roll joints around it (and the
   // swivel, at a straight elbow) are ill-conditioned, and a 1e-3 rad nudge may turn them by 0.2 rad.
-  SrsSolverOptions options;
-  options.exact_fixed_point = true;
-  const SrsSolver solver(Iiwa(), options);
+  const SrsSolver solver = ExactSolver();
   auto ws = solver.MakeWorkspace();
   std::mt19937_64 rng(64);
   std::uniform_real_distribution<double> nudge(-1e-3, 1e-3);

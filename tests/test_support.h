@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
@@ -84,6 +86,32 @@ class ScopedTempDir {
  private:
   std::filesystem::path path_;
 };
+
+/** What a run of the srsplan program printed and returned. */
+struct CliRun {
+  int exit_code{-1};
+  std::string out;
+  std::string err;
+};
+
+/** Runs `srsplan ARGS` (SRSPLAN_BINARY) with ROS_PACKAGE_PATH unset (so the caller's environment does not
+ *  change the outcome) and `env` prepended (e.g. "PATH=... "), stdout and stderr captured to files in
+ *  `dir` (so stderr is not a terminal), which are removed again. */
+inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  static std::atomic<int> counter{0};
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::filesystem::path out = dir / ("stdout_" + tag + ".txt"), err = dir / ("stderr_" + tag + ".txt");
+  const std::string command = "env -u ROS_PACKAGE_PATH " + env + "'" SRSPLAN_BINARY "' " + args + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  CliRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = ReadText(out);
+  run.err = ReadText(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return run;
+}
 
 /** Options that find the bundled iiwa meshes from a URDF written anywhere. */
 // One triangle (0,0,0), (x_mm,0,0), (0,y_mm,0) in COLLADA 1.4.1, written in millimetres (unit tag 0.001)
