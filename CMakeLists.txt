@@ -40,6 +40,11 @@ srsplan_require(nlohmann_json nlohmann-json3-dev)
 srsplan_require(CLI11 libcli11-dev)
 srsplan_require(yaml-cpp libyaml-cpp-dev)
 srsplan_require(Threads libc6-dev)
+# FCL 0.7's CMake config brings the imported target `fcl` and finds its own dependencies, libccd
+# (libccd-dev) and octomap (liboctomap-dev), which Debian installs with libfcl-dev.
+srsplan_require(fcl libfcl-dev)
+# Qhull (reentrant C library) for convex hulls.
+srsplan_require(Qhull libqhull-dev)
 
 # Warnings on our own targets only (never global flags).
 function(srsplan_warnings target)

@@ -22,6 +22,9 @@ enum class JointType { kRevolute, kContinuous };
 /** One movable joint of the kinematic chain, in chain order from base to tip. */
 struct Joint {
   std::string name;
+  /** Name of the URDF link this joint moves (the chain link of body i + 1); empty for constructed
+   *  models that do not name it. */
+  std::string child_link;
   JointType type{JointType::kRevolute};
   /** Pose of the joint frame in the previous joint's frame (the base frame for the first
    *  joint), with every fixed joint in between folded in. */

@@ -77,6 +77,7 @@ class UrdfChainBuilder {
       }
       Joint j;
       j.name = uj->name;
+      j.child_link = uj->child_link_name;
       j.type = uj->type == urdf::Joint::REVOLUTE ? JointType::kRevolute : JointType::kContinuous;
       j.X_PJ = X_acc;
       j.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);

@@ -11,6 +11,7 @@ packages=(
   libnlopt-cxx-dev                  # SLSQP (the paper's optimisation problems, TRAC-IK)
   libompl-dev                       # constrained planning
   libfcl-dev                        # collision and distance queries
+  libqhull-dev                      # convex hulls of the robot's links
   libbullet-dev                     # physics
   libyaml-cpp-dev                   # scenario files
   libcli11-dev                      # command line
