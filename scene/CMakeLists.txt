@@ -6,6 +6,7 @@ add_library(srsplan_scene
   shape_tessellation.cpp
   convex_hull.cpp
   capsule.cpp
+  primitive_distance.cpp
   robot_geometry.cpp
 )
 add_library(srsplan::scene ALIAS srsplan_scene)

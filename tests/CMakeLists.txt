@@ -8,5 +8,9 @@ foreach(source ${SRSPLAN_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
   srsplan_warnings(${name})
+  # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
+  if(name MATCHES "^scene_")
+    target_link_libraries(${name} PRIVATE fcl)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
