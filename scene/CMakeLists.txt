@@ -8,6 +8,9 @@ add_library(srsplan_scene
   capsule.cpp
   primitive_distance.cpp
   robot_geometry.cpp
+  self_collision.cpp
+  fcl_narrowphase.cpp
+  collision_world.cpp
 )
 add_library(srsplan::scene ALIAS srsplan_scene)
 target_compile_features(srsplan_scene PUBLIC cxx_std_17)

@@ -1,0 +1,403 @@
+// FCL narrowphase with guards (see fcl_narrowphase_internal.h). FCL types stay in scene's .cpp files.
+#include "scene/fcl_narrowphase_internal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scene/capsule.h"
+
+namespace srsplan::internal {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool IsBvh(const FclSolid& s) { return s.geometry->getObjectType() == fcl::OT_BVH; }
+
+Eigen::Vector3d ToLocal(const fcl::Transform3d& X, const Eigen::Vector3d& p) {
+  return X.linear().transpose() * (p - X.translation());
+}
+
+double Residual(const FclSolid& s, const Eigen::Vector3d& p) {
+  const double r = SurfaceResidual(s, p);
+  return std::isnan(r) ? 0.0 : r;
+}
+
+// Is `d` a believable answer for (a, b)? Finite, |p_a - p_b| = |distance|, points on the surfaces.
+bool Consistent(const FclSolid& a, const FclSolid& b, const PairDistance& d, double tol) {
+  if (!std::isfinite(d.distance_m) || !d.p_a.allFinite() || !d.p_b.allFinite()) return false;
+  if (std::abs((d.p_a - d.p_b).norm() - std::abs(d.distance_m)) > tol) return false;
+  return Residual(a, d.p_a) <= tol && Residual(b, d.p_b) <= tol;
+}
+
+double Tolerance(const fcl::detail::GJKSolver_libccd<double>& s) { return s.distance_tolerance; }
+double Tolerance(const fcl::detail::GJKSolver_indep<double>& s) { return s.gjk_tolerance; }
+fcl::GJKSolverType Type(const fcl::detail::GJKSolver_libccd<double>&) { return fcl::GST_LIBCCD; }
+fcl::GJKSolverType Type(const fcl::detail::GJKSolver_indep<double>&) { return fcl::GST_INDEP; }
+
+template <typename Solver>
+double RunDistance(const FclSolid& a, const FclSolid& b, const Solver& solver, bool signed_distance,
+                   PairDistance* out) {
+  fcl::DistanceRequestd request(true, signed_distance, 0.0, 0.0, Tolerance(solver), Type(solver));
+  fcl::DistanceResultd result;
+  fcl::distance(a.geometry, a.X, b.geometry, b.X, &solver, request, result);
+  // fcl::distance swaps a shape-mesh pair to mesh-shape; the result names which geometry comes first.
+  const bool swapped = result.o1 != a.geometry;
+  out->distance_m = result.min_distance;
+  out->p_a = result.nearest_points[swapped ? 1 : 0];
+  out->p_b = result.nearest_points[swapped ? 0 : 1];
+  return result.min_distance;
+}
+
+// An unsigned answer, accepted when consistent. BVH-sphere pairs return their witness points in the
+// two solids' own frames (FCL 0.7, sphere-triangle closed form): that reading is tried when the
+// base-frame one does not fit.
+bool AcceptApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance* d) {
+  if (!(d->distance_m > 0.0)) return false;
+  if (Consistent(a, b, *d, tol)) return true;
+  if (IsBvh(a) || IsBvh(b)) {
+    PairDistance local = *d;
+    local.p_a = a.X * d->p_a;
+    local.p_b = b.X * d->p_b;
+    if (Consistent(a, b, local, tol)) {
+      *d = local;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <typename Solver>
+bool ApartQuery(const FclSolid& a, const FclSolid& b, const Solver& solver, double tol, PairDistance* out) {
+  RunDistance(a, b, solver, false, out);
+  return AcceptApart(a, b, tol, out);
+}
+
+struct MprContact {
+  bool colliding{false};
+  double depth{0.0};
+  Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};  // from a towards b
+  Eigen::Vector3d pos{Eigen::Vector3d::Zero()};
+};
+
+MprContact Collide(const FclSolid& a, const FclSolid& b, const fcl::detail::GJKSolver_libccd<double>& solver,
+                   std::size_t max_contacts) {
+  fcl::CollisionRequestd request(max_contacts, true);
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd result;
+  fcl::collide(a.geometry, a.X, b.geometry, b.X, &solver, request, result);
+  MprContact c;
+  if (!result.isCollision()) return c;
+  c.colliding = true;
+  double deepest = -1.0;
+  for (std::size_t i = 0; i < result.numContacts(); ++i) {
+    const fcl::Contactd& k = result.getContact(i);
+    if (k.penetration_depth > deepest) {
+      deepest = k.penetration_depth;
+      c.depth = std::max(0.0, k.penetration_depth);
+      c.normal = k.o1 == a.geometry ? k.normal : Eigen::Vector3d(-k.normal);
+      c.pos = k.pos;
+    }
+  }
+  return c;
+}
+
+PairDistance FromContact(const MprContact& c) {
+  // The normal points from a to b: a leaves b by moving -normal * depth.
+  PairDistance d;
+  d.distance_m = -c.depth;
+  d.p_a = c.pos + 0.5 * c.depth * c.normal;
+  d.p_b = c.pos - 0.5 * c.depth * c.normal;
+  return d;
+}
+
+// Support point of a convex solid in direction u (base frame), or false for solids without one here.
+bool Support(const FclSolid& s, const Eigen::Vector3d& u, Eigen::Vector3d* p) {
+  const Eigen::Matrix3d& R = s.X.linear();
+  const Eigen::Vector3d v = R.transpose() * u;
+  Eigen::Vector3d local = Eigen::Vector3d::Zero();
+  switch (s.geometry->getNodeType()) {
+    case fcl::GEOM_BOX: {
+      const Eigen::Vector3d h = 0.5 * static_cast<const fcl::Boxd&>(*s.geometry).side;
+      local = Eigen::Vector3d(v.x() >= 0 ? h.x() : -h.x(), v.y() >= 0 ? h.y() : -h.y(), v.z() >= 0 ? h.z() : -h.z());
+      break;
+    }
+    case fcl::GEOM_SPHERE: local = static_cast<const fcl::Sphered&>(*s.geometry).radius * v.normalized(); break;
+    case fcl::GEOM_CAPSULE: {
+      const auto& c = static_cast<const fcl::Capsuled&>(*s.geometry);
+      local = Eigen::Vector3d(0, 0, v.z() >= 0 ? 0.5 * c.lz : -0.5 * c.lz) + c.radius * v.normalized();
+      break;
+    }
+    case fcl::GEOM_CYLINDER: {
+      const auto& c = static_cast<const fcl::Cylinderd&>(*s.geometry);
+      const double rho = std::hypot(v.x(), v.y());
+      local = Eigen::Vector3d(rho > 0 ? c.radius * v.x() / rho : 0.0, rho > 0 ? c.radius * v.y() / rho : 0.0,
+                              v.z() >= 0 ? 0.5 * c.lz : -0.5 * c.lz);
+      break;
+    }
+    case fcl::GEOM_CONVEX: {
+      const auto& vertices = static_cast<const fcl::Convexd&>(*s.geometry).getVertices();
+      double best = -std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& w : vertices) {
+        if (v.dot(w) > best) {
+          best = v.dot(w);
+          local = w;
+        }
+      }
+      break;
+    }
+    default: return false;
+  }
+  *p = s.X * local;
+  return true;
+}
+
+// Overlap of a and b along unit u: h_a(u) + h_b(-u), the support function of the Minkowski difference.
+// Its minimum over directions is the penetration depth; every value is an upper bound of it.
+double Overlap(const FclSolid& a, const FclSolid& b, const Eigen::Vector3d& u) {
+  Eigen::Vector3d pa, pb;
+  Support(a, u, &pa);
+  Support(b, -u, &pb);
+  return u.dot(pa - pb);
+}
+
+// Face normals of a polytope solid as directions from a to b: a's outward normals, or b's inward ones.
+template <typename F>
+void ForEachFaceDirection(const FclSolid& s, double sign, F&& f) {
+  const Eigen::Matrix3d& R = s.X.linear();
+  if (s.geometry->getNodeType() == fcl::GEOM_BOX) {
+    for (int i = 0; i < 3; ++i) {
+      f(Eigen::Vector3d(sign * R.col(i)));
+      f(Eigen::Vector3d(-sign * R.col(i)));
+    }
+  } else if (s.geometry->getNodeType() == fcl::GEOM_CONVEX && s.planes) {
+    for (const Eigen::Vector4d& h : *s.planes) f(Eigen::Vector3d(sign * (R * h.head<3>())));
+  }
+}
+
+bool IsPolytope(const FclSolid& s) {
+  return s.geometry->getNodeType() == fcl::GEOM_BOX || (s.geometry->getNodeType() == fcl::GEOM_CONVEX && s.edges);
+}
+
+template <typename F>
+void ForEachEdgeDirection(const FclSolid& s, F&& f) {
+  const Eigen::Matrix3d& R = s.X.linear();
+  if (s.geometry->getNodeType() == fcl::GEOM_BOX) {
+    for (int i = 0; i < 3; ++i) f(Eigen::Vector3d(R.col(i)));
+  } else if (s.edges) {
+    for (const Eigen::Vector3d& e : *s.edges) f(Eigen::Vector3d(R * e));
+  }
+}
+
+// The penetration depth is the minimum over directions u of the overlap. For two polytopes the
+// minimum lies on a face normal of their Minkowski difference: a face normal of either, or the cross
+// product of an edge direction of each; all are tried (both signs of the cross products). Otherwise:
+// the best of MPR's normal and every face normal, refined by a compass search over directions (8
+// around the current one, step halved when none improves). The depth only goes down from MPR's and is
+// never below the true depth.
+void RefineDepth(const FclSolid& a, const FclSolid& b, Eigen::Vector3d* u, double* depth) {
+  Eigen::Vector3d pa, pb;
+  if (!Support(a, *u, &pa) || !Support(b, -*u, &pb)) return;
+  double best = Overlap(a, b, *u);
+  auto consider = [&](const Eigen::Vector3d& c) {
+    const double value = Overlap(a, b, c);
+    if (value < best) {
+      best = value;
+      *u = c;
+    }
+  };
+  ForEachFaceDirection(a, 1.0, consider);
+  ForEachFaceDirection(b, -1.0, consider);
+  if (IsPolytope(a) && IsPolytope(b)) {
+    ForEachEdgeDirection(a, [&](const Eigen::Vector3d& ea) {
+      ForEachEdgeDirection(b, [&](const Eigen::Vector3d& eb) {
+        const Eigen::Vector3d c = ea.cross(eb);
+        const double n = c.norm();
+        if (n < 1e-9) return;
+        consider(c / n);
+        consider(-c / n);
+      });
+    });
+    *depth = std::min(*depth, std::max(0.0, best));
+    return;
+  }
+  double step = 0.05;
+  for (int evaluations = 0; evaluations < 400 && step > 1e-9;) {
+    const Eigen::Vector3d t1 = u->unitOrthogonal(), t2 = u->cross(t1);
+    bool improved = false;
+    for (int k = 0; k < 8; ++k) {
+      const double angle = k * M_PI / 4;
+      const Eigen::Vector3d c = (*u + step * (std::cos(angle) * t1 + std::sin(angle) * t2)).normalized();
+      const double value = Overlap(a, b, c);
+      ++evaluations;
+      if (value < best) {
+        best = value;
+        *u = c;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) step *= 0.5;
+  }
+  *depth = std::min(*depth, std::max(0.0, best));
+}
+
+// Overlapping (or nearly touching) convex solids.
+PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks) {
+  const MprContact mpr = Collide(a, b, np.libccd, 1);
+  if (!mpr.colliding) {
+    // GJK found the origin inside the Minkowski difference, MPR does not: they touch within rounding.
+    // FCL's own GJK may still give a clean positive answer.
+    PairDistance apart;
+    if (ApartQuery(a, b, np.indep, np.witness_tolerance_m, &apart)) return apart;
+    ++*fallbacks;
+    PairDistance touch;
+    touch.distance_m = 0.0;
+    touch.p_a = touch.p_b = 0.5 * (a.X.translation() + b.X.translation());
+    return touch;
+  }
+  // MPR's depth and normal, refined towards the minimum overlap. Not EPA (FCL's signed distance): in
+  // FCL 0.7 it aborts on an assertion (ComputeVisiblePatch: isOutsidePolytopeFace) for touching boxes
+  // and for some penetrating capsule-cylinder pairs, and throws for others; an abort cannot be caught.
+  Eigen::Vector3d u = mpr.normal;
+  double depth = mpr.depth;
+  RefineDepth(a, b, &u, &depth);
+  // Witness points: a moved out by the depth (plus a hair) touches b; GJK gives the touching pair.
+  constexpr double kHair = 1e-7;
+  FclSolid moved = a;
+  moved.X.translation() -= (depth + kHair) * u;
+  PairDistance touch;
+  if (ApartQuery(moved, b, np.libccd, np.witness_tolerance_m + kHair, &touch) && touch.distance_m < 10 * kHair + np.witness_tolerance_m) {
+    PairDistance d;
+    d.distance_m = -depth;
+    d.p_a = touch.p_a + (depth + kHair) * u;
+    d.p_b = touch.p_b;
+    return d;
+  }
+  MprContact refined = mpr;
+  refined.depth = depth;
+  refined.normal = u;
+  return FromContact(refined);
+}
+
+}  // namespace
+
+FclNarrowphase::FclNarrowphase(int gjk_max_iterations, double gjk_tolerance_m) {
+  libccd.max_distance_iterations = static_cast<unsigned int>(std::max(1, gjk_max_iterations));
+  libccd.distance_tolerance = gjk_tolerance_m;
+  indep.gjk_max_iterations = std::max(1, gjk_max_iterations);
+  indep.gjk_tolerance = gjk_tolerance_m;
+}
+
+std::vector<Eigen::Vector4d> FacePlanes(const std::vector<Eigen::Vector3d>& vertices,
+                                        const std::vector<Eigen::Vector3i>& triangles) {
+  std::vector<Eigen::Vector4d> planes;
+  planes.reserve(triangles.size());
+  for (const Eigen::Vector3i& t : triangles) {
+    const Eigen::Vector3d& v0 = vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (vertices[static_cast<std::size_t>(t[1])] - v0).cross(vertices[static_cast<std::size_t>(t[2])] - v0);
+    if (n.norm() == 0.0) continue;
+    const Eigen::Vector3d u = n.normalized();
+    const Eigen::Vector4d plane(u.x(), u.y(), u.z(), u.dot(v0));
+    const bool seen = std::any_of(planes.begin(), planes.end(), [&](const Eigen::Vector4d& p) {
+      return (p.head<3>() - u).norm() < 1e-9 && std::abs(p[3] - plane[3]) < 1e-9;
+    });
+    if (!seen) planes.push_back(plane);
+  }
+  return planes;
+}
+
+std::vector<Eigen::Vector3d> EdgeDirections(const std::vector<Eigen::Vector3d>& vertices,
+                                            const std::vector<Eigen::Vector3i>& triangles) {
+  // An edge between two triangles of one plane is a diagonal, not an edge of the polyhedron.
+  std::vector<std::pair<std::pair<int, int>, Eigen::Vector3d>> half;  // (edge, normal of its triangle)
+  for (const Eigen::Vector3i& t : triangles) {
+    const Eigen::Vector3d& v0 = vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (vertices[static_cast<std::size_t>(t[1])] - v0).cross(vertices[static_cast<std::size_t>(t[2])] - v0);
+    if (n.norm() == 0.0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      half.push_back({{std::min(a, b), std::max(a, b)}, n.normalized()});
+    }
+  }
+  std::sort(half.begin(), half.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<Eigen::Vector3d> directions;
+  for (std::size_t i = 0; i < half.size(); ++i) {
+    const bool paired = i + 1 < half.size() && half[i + 1].first == half[i].first;
+    if (paired && (half[i].second - half[i + 1].second).norm() < 1e-9) {
+      ++i;  // coplanar neighbours: a diagonal
+      continue;
+    }
+    const Eigen::Vector3d d = (vertices[static_cast<std::size_t>(half[i].first.second)] -
+                               vertices[static_cast<std::size_t>(half[i].first.first)]).normalized();
+    const bool seen = std::any_of(directions.begin(), directions.end(),
+                                  [&](const Eigen::Vector3d& e) { return e.cross(d).norm() < 1e-9; });
+    if (!seen) directions.push_back(d);
+    if (paired) ++i;
+  }
+  return directions;
+}
+
+double SurfaceResidual(const FclSolid& s, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p = ToLocal(s.X, p_W);
+  switch (s.geometry->getNodeType()) {
+    case fcl::GEOM_BOX: {
+      const auto& box = static_cast<const fcl::Boxd&>(*s.geometry);
+      return std::abs(PointBoxSignedDistance(p, 0.5 * box.side));
+    }
+    case fcl::GEOM_SPHERE: return std::abs(p.norm() - static_cast<const fcl::Sphered&>(*s.geometry).radius);
+    case fcl::GEOM_CAPSULE: {
+      const auto& c = static_cast<const fcl::Capsuled&>(*s.geometry);
+      return std::abs(CapsuleSignedDistance(Capsule{{0, 0, -0.5 * c.lz}, {0, 0, 0.5 * c.lz}, c.radius}, p));
+    }
+    case fcl::GEOM_CYLINDER: {
+      const auto& c = static_cast<const fcl::Cylinderd&>(*s.geometry);
+      const double radial = std::hypot(p.x(), p.y()) - c.radius, axial = std::abs(p.z()) - 0.5 * c.lz;
+      const double outside = std::hypot(std::max(radial, 0.0), std::max(axial, 0.0));
+      return std::abs(outside > 0.0 ? outside : std::max(radial, axial));
+    }
+    case fcl::GEOM_CONVEX: {
+      if (!s.planes || s.planes->empty()) return kNaN;
+      double worst = -std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector4d& h : *s.planes) worst = std::max(worst, h.head<3>().dot(p) - h[3]);
+      return std::abs(worst);
+    }
+    default: return kNaN;
+  }
+}
+
+PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks) {
+  const double tol = np.witness_tolerance_m;
+  PairDistance first;
+  RunDistance(a, b, np.libccd, false, &first);
+  if (first.distance_m > 0.0) {
+    if (AcceptApart(a, b, tol, &first)) return first;
+    // "Apart" with points off the surfaces (e.g. GJK stopped by its iteration cap): ask FCL's own GJK.
+    ++*fallbacks;
+    PairDistance second;
+    if (ApartQuery(a, b, np.indep, tol, &second)) return second;
+  }
+  if (!IsBvh(a) && !IsBvh(b)) return ConvexOverlap(a, b, np, fallbacks);
+  if (IsBvh(a) && a.hull && !IsBvh(b)) {
+    FclSolid hull{a.hull, a.X, a.hull_planes, a.hull_edges, nullptr, nullptr, nullptr};
+    const PairDistance by_hull = ConvexOverlap(hull, b, np, fallbacks);
+    // The hull contains the mesh: apart by its measure means the mesh is at least as far; touching
+    // then is the honest figure when the mesh's own query found contact.
+    if (by_hull.distance_m > 0.0) {
+      PairDistance touch = by_hull;
+      touch.distance_m = 0.0;
+      return touch;
+    }
+    return by_hull;
+  }
+  // A mesh against a mesh (or a shape against a mesh obstacle): the deepest triangle contact.
+  const MprContact contact = Collide(a, b, np.libccd, 64);
+  if (contact.colliding) return FromContact(contact);
+  PairDistance touch;
+  touch.distance_m = 0.0;
+  touch.p_a = first.p_a;
+  touch.p_b = first.p_b;
+  return touch;
+}
+
+}  // namespace srsplan::internal
