@@ -11,6 +11,8 @@ add_library(srsplan_scene
   self_collision.cpp
   fcl_narrowphase.cpp
   collision_world.cpp
+  motion_check.cpp
+  trajectory_clearance.cpp
 )
 add_library(srsplan::scene ALIAS srsplan_scene)
 target_compile_features(srsplan_scene PUBLIC cxx_std_17)
