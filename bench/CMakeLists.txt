@@ -11,4 +11,10 @@ if(SRSPLAN_BUILD_BENCHMARKS)
   target_link_libraries(srsplan_micro_benchmarks PRIVATE srsplan::ik benchmark::benchmark)
   target_compile_definitions(srsplan_micro_benchmarks PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   srsplan_warnings(srsplan_micro_benchmarks)
+
+  # Scene query timing (a plain timing program; FCL also directly, for the plain-FCL comparison).
+  add_executable(srsplan_scene_benchmark scene_benchmark.cpp)
+  target_link_libraries(srsplan_scene_benchmark PRIVATE srsplan::scene fcl)
+  target_compile_definitions(srsplan_scene_benchmark PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  srsplan_warnings(srsplan_scene_benchmark)
 endif()
