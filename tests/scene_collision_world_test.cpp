@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -400,6 +401,33 @@ TEST(CollisionWorld, RepeatedQueriesGiveTheSameBitsAndModelsAreOrderedByContainm
       EXPECT_LE(convex.links[kk].distance_m, mesh.links[kk].distance_m + 1e-6) << k;
     }
   }
+}
+
+TEST(CollisionWorld, OneWorldServesTwoThreadsWithTheirOwnWorkspaces) {
+  const std::uint64_t seed = 37;
+  std::mt19937_64 rng(seed);
+  const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
+  const std::vector<Obstacle> scene = RandomScene(rng, 5);
+  CollisionWorldOptions options = Options(CollisionModel::kConvex);
+  const CollisionWorld world(Iiwa(), geometry, scene, options);
+  std::vector<Eigen::VectorXd> qs;
+  for (int s = 0; s < 40; ++s) qs.push_back(RandomJoints(Iiwa(), rng));
+  auto run = [&](std::vector<double>* out) {
+    auto ws = world.MakeWorkspace();
+    ClearanceResult r;
+    for (const Eigen::VectorXd& q : qs) {
+      world.Evaluate(q, *ws, &r);
+      out->push_back(r.min_clearance_m);
+      out->push_back(r.self.distance_m);
+    }
+  };
+  std::vector<double> alone, first, second;
+  run(&alone);
+  std::thread a(run, &first), b(run, &second);
+  a.join();
+  b.join();
+  EXPECT_EQ(first, alone);
+  EXPECT_EQ(second, alone);
 }
 
 }  // namespace
