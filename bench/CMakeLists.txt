@@ -2,7 +2,7 @@
 add_library(srsplan_bench ik_benchmark.cpp)
 add_library(srsplan::bench ALIAS srsplan_bench)
 target_compile_features(srsplan_bench PUBLIC cxx_std_17)
-target_link_libraries(srsplan_bench PUBLIC srsplan::ik PRIVATE srsplan::planner)
+target_link_libraries(srsplan_bench PUBLIC srsplan::ik)
 srsplan_warnings(srsplan_bench)
 
 if(SRSPLAN_BUILD_BENCHMARKS)

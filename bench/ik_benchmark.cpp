@@ -8,7 +8,7 @@
 
 #include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
-#include "planner/statistics.h"
+#include "ik/statistics.h"
 
 namespace srsplan {
 namespace {
@@ -100,8 +100,8 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
     double sum = 0.0;
     for (double t : times_us) sum += t;
     b.mean_us = times_us.empty() ? 0.0 : sum / static_cast<double>(times_us.size());
-    b.median_us = planner::Percentile(times_us, 0.5);
-    b.p99_us = planner::Percentile(times_us, 0.99);
+    b.median_us = Percentile(times_us, 0.5);
+    b.p99_us = Percentile(times_us, 0.99);
     b.max_us = times_us.empty() ? 0.0 : times_us.back();
     b.mean_iterations = config.samples ? iterations / config.samples : 0.0;
     for (const auto& [status, count] : statuses) b.status_counts.emplace_back(status, count);

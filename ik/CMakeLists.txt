@@ -8,6 +8,7 @@ add_library(srsplan_ik
   srs_structure.cpp
   ik_solver.cpp
   joint_sampling.cpp
+  statistics.cpp
   kdl_chain.cpp
   kdl_solver.cpp
   srs_map_h.cpp

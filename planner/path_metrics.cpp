@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "ik/kinematics.h"
-#include "planner/statistics.h"
+#include "ik/statistics.h"
 
 namespace srsplan::planner {
 

@@ -1,9 +1,9 @@
-#include "planner/statistics.h"
+#include "ik/statistics.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace srsplan::planner {
+namespace srsplan {
 
 double Percentile(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) return 0.0;
@@ -13,4 +13,4 @@ double Percentile(const std::vector<double>& sorted, double p) {
   return sorted[lo] + (rank - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
-}  // namespace srsplan::planner
+}  // namespace srsplan
