@@ -7,6 +7,7 @@ add_library(srsplan_scene
   convex_hull.cpp
   capsule.cpp
   primitive_distance.cpp
+  query_timing.cpp
   robot_geometry.cpp
   self_collision.cpp
   fcl_narrowphase.cpp
