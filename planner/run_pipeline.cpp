@@ -44,7 +44,8 @@ class SolveStep final : public RunStep {
  public:
   const char* name() const override { return "solve"; }
   void Run(const RunSpec& spec, RunResults* results, const RunProgress& progress) const override {
-    for (const SolverRunSpec& entry : spec.solvers) {
+    for (std::size_t i = 0; i < results->solvers_run.size(); ++i) {
+      const SolverRunSpec& entry = results->solvers_run[i];
       std::unique_ptr<IkSolver> solver;
       try {
         solver = MakeSolver(entry.config, *spec.model);
@@ -63,6 +64,7 @@ class SolveStep final : public RunStep {
       o.solver_name = solver->name();
       o.solution = SolvePath(*solver, results->path, spec.initial_joints, options);
       o.metrics = ComputePathMetrics(*spec.model, results->path, o.solution, spec.ik);
+      o.q0_search = results->q0_searches[i];
       results->solvers.push_back(std::move(o));
     }
   }
@@ -76,7 +78,10 @@ std::unique_ptr<RunStep> MakeSolveStep() { return std::make_unique<SolveStep>();
 std::vector<std::unique_ptr<RunStep>> DefaultRunSteps() {
   std::vector<std::unique_ptr<RunStep>> steps;
   steps.push_back(MakePathStep());
+  steps.push_back(MakeSceneStep());
+  steps.push_back(MakeQ0SearchStep());
   steps.push_back(MakeSolveStep());
+  steps.push_back(MakeClearanceStep());
   return steps;
 }
 
@@ -84,6 +89,8 @@ RunResults RunPipeline(const RunSpec& spec, const std::vector<std::unique_ptr<Ru
                        const RunProgress& progress) {
   if (!spec.model) throw std::invalid_argument("RunPipeline: the spec has no robot model");
   RunResults results;
+  results.solvers_run = spec.solvers;
+  results.q0_searches.resize(spec.solvers.size());
   for (const auto& step : steps) step->Run(spec, &results, progress);
   return results;
 }

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,11 @@
 #include "planner/cartesian_task.h"
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
+#include "planner/q0_search.h"
+#include "scene/collision_world.h"
+#include "scene/obstacle.h"
+#include "scene/robot_geometry.h"
+#include "scene/trajectory_clearance.h"
 
 namespace srsplan::planner {
 
@@ -40,6 +46,16 @@ class RunSpecError : public std::invalid_argument {
 struct SolverRunSpec {
   std::string label;
   SolverConfig config;
+  /** SRS only (`q0: auto`): choose q0 for the largest minimum clearance of the path (SearchQ0ForClearance). */
+  bool q0_auto{false};
+};
+
+/** The obstacles of a run and how the robot is checked against them. */
+struct SceneSpec {
+  std::vector<Obstacle> obstacles;
+  CollisionWorldOptions world;
+  TrajectoryCheckOptions check;
+  Q0SearchOptions q0_search;
 };
 
 /** Everything a run needs, as plain values. The model must outlive the run. */
@@ -55,6 +71,8 @@ struct RunSpec {
   IkOptions ik;
   /** SRS structure tolerance (m) for the reach check (SrsSolverOptions::structure_tolerance_m). */
   double srs_tolerance_m{1e-4};
+  /** Obstacles: when set, the start is checked, `q0: auto` resolved and every path's clearance measured. */
+  std::optional<SceneSpec> scene;
 };
 
 /** One solver's outcome: its label, the registered name of the solver that ran, its answers, their
@@ -64,12 +82,22 @@ struct SolverOutcome {
   std::string solver_name;
   PathSolution solution;
   PathMetrics metrics;
+  /** With a scene: the clearance along the path (every point, the motion between points). */
+  std::optional<TrajectoryClearance> clearance;
+  /** With `q0: auto`: what the search chose. */
+  std::optional<Q0SearchResult> q0_search;
 };
 
 /** What a run produced. */
 struct RunResults {
   CartesianPath path;
+  /** The solvers as run: the spec's, with `q0: auto` resolved into a q0, and what each search found. */
+  std::vector<SolverRunSpec> solvers_run;
+  std::vector<std::optional<Q0SearchResult>> q0_searches;
   std::vector<SolverOutcome> solvers;
+  /** With a scene: the robot's collision geometry and the world of obstacles. */
+  std::unique_ptr<const RobotGeometry> geometry;
+  std::unique_ptr<const CollisionWorld> world;
 };
 
 /** Progress of long steps: (step, solver label, points done, points in all); may be empty. */
@@ -86,8 +114,15 @@ class RunStep {
 
 /** The path from the task (generated, and checked for reach when the arm is SRS). */
 std::unique_ptr<RunStep> MakePathStep();
+/** The scene (when there is one): the robot's collision geometry and the world, and the start
+ *  configuration checked (in collision: a RunSpecError naming the link and the obstacle). */
+std::unique_ptr<RunStep> MakeSceneStep();
+/** `q0: auto` resolved for every SRS solver that asks for it (needs the scene). */
+std::unique_ptr<RunStep> MakeQ0SearchStep();
 /** Every solver along the path, with its figures (planner::SolvePath, ComputePathMetrics). */
 std::unique_ptr<RunStep> MakeSolveStep();
+/** Every solver's path checked against the scene (CheckTrajectory). */
+std::unique_ptr<RunStep> MakeClearanceStep();
 
 /** The steps of a repetitive-task run, in order. */
 std::vector<std::unique_ptr<RunStep>> DefaultRunSteps();
