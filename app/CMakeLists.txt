@@ -3,6 +3,7 @@ add_library(srsplan_app_core STATIC
   atomic_file.cpp
   machine_info.cpp
   bench_ik_command.cpp
+  bench_clearance_command.cpp
   robot_args.cpp
   yaml_reader.cpp
   scenario_loader.cpp

@@ -106,6 +106,43 @@ std::string PlotScript(const PlotSpec& spec) {
     body << "\nunset multiplot\n";
     Figure(gp, "elbow", body.str());
   }
+
+  if (spec.scene) {
+    // Clearance along the path: the robot's minimum (solid) and the elbow's (dashed), in mm.
+    std::ostringstream body;
+    body << Prelude() << "set title " << Quoted(spec.title + ": clearance to the obstacles along the path") << " noenhanced\n"
+         << "set xlabel 'path point'\nset ylabel 'clearance (mm); <= 0 is a collision'\n"
+         << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n";
+    if (spec.clearance_margin_m > 0) {
+      body << "set arrow 2 from graph 0, first " << 1e3 * spec.clearance_margin_m << " to graph 1, first "
+           << 1e3 * spec.clearance_margin_m << " nohead dt 2 lc rgb 'red'\n";
+    }
+    body << "plot ";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      const std::string csv = Quoted("clearance_" + spec.labels[i] + ".csv");
+      body << (i ? ", \\\n     " : "") << csv << " skip 1 using 1:($2*1e3) with lines lw 1.5 lc " << i + 1
+           << " title " << Quoted(spec.labels[i] + " (robot)") << ", \\\n     " << csv
+           << " skip 1 using 1:($3*1e3) with lines dt 2 lw 1.5 lc " << i + 1 << " title "
+           << Quoted(spec.labels[i] + " (elbow)");
+    }
+    body << "\n";
+    Figure(gp, "clearance", body.str());
+
+    // Top view: the obstacles' outlines and each solver's elbow trail.
+    std::ostringstream top;
+    top << Prelude() << "set title " << Quoted(spec.title + ": top view, obstacles and elbow trails") << " noenhanced\n"
+        << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\n"
+        << "plot 'scene_topview.csv' skip 1 using 1:2 with lines lw 1 lc rgb 'gray30' title 'obstacles'";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      const std::string csv = Quoted("trajectory_" + spec.labels[i] + ".csv");
+      const std::string xy = std::to_string(TrajectoryColumns::ElbowX(n)) + ":" + std::to_string(TrajectoryColumns::ElbowY(n));
+      // Lines with a mark every 25 points: an elbow that stays still is a visible dot, not nothing.
+      top << ", \\\n     " << csv << " skip 1 using " << xy << " with linespoints pt 7 ps 0.6 pi 25 lw 1.5 lc " << i + 1
+          << " title " << Quoted(spec.labels[i] + " elbow");
+    }
+    top << "\n";
+    Figure(gp, "topview", top.str());
+  }
   return gp.str();
 }
 

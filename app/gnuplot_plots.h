@@ -13,6 +13,10 @@ struct PlotSpec {
   int num_joints{7};
   bool closed{false};               ///< draw drift.csv (drift per cycle)
   bool tip_height{false};           ///< add the target's height to the joint plots (screwing, paper Fig. 5)
+  /** With a scene: clearance_<label>.csv per solver and scene_topview.csv; draws `clearance` (along the
+   *  path, zero and margin lines) and `topview` (the obstacles and each solver's elbow trail). */
+  bool scene{false};
+  double clearance_margin_m{0.0};
 };
 
 /** Writes plots.gp into `dir`: run in that folder, gnuplot draws joints_<label>, drift (closed paths)

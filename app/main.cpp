@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/bench_clearance_command.h"
 #include "app/bench_ik_command.h"
 #include "app/model_command.h"
 #include "app/run_command.h"
@@ -59,6 +60,24 @@ int main(int argc, char** argv) {
   bench_ik_cmd->add_option("--timeout-ms", bench_ik.timeout_ms, "Time budget per solve (default: per solver)");
   bench_ik_cmd->add_flag("--quiet", bench_ik.quiet, "No progress display");
 
+  srsplan::app::BenchClearanceArgs bench_clearance;
+  CLI::App* bench_clearance_cmd =
+      bench->add_subcommand("clearance", "Each solver's path in random obstacle scenes around a scenario's task");
+  bench_clearance_cmd->add_option("scenario", bench_clearance.scenario, "Scenario file (YAML)")->required();
+  bench_clearance_cmd->add_option("--random-obstacles", bench_clearance.scenes, "Random scenes (placements)")
+      ->capture_default_str();
+  bench_clearance_cmd->add_option("--obstacles-per-scene", bench_clearance.obstacles_per_scene,
+                                  "Random obstacles in each scene")
+      ->capture_default_str();
+  bench_clearance_cmd->add_option("--seed", bench_clearance.seed, "Seed of the placements")->capture_default_str();
+  bench_clearance_cmd->add_option("--solvers", bench_clearance.solvers, "Comma-separated solver labels (default: the file's)");
+  bench_clearance_cmd->add_option("--set", bench_clearance.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
+      ->allow_extra_args(false);
+  bench_clearance_cmd->add_option("--json", bench_clearance.json_path, "Also write the figures as JSON to this file");
+  bench_clearance_cmd->add_flag("--query-speed", bench_clearance.query_speed,
+                                "Also time the clearance queries per configuration (10 random obstacles)");
+  bench_clearance_cmd->add_flag("--quiet", bench_clearance.quiet, "No progress display");
+
   srsplan::app::RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Solve a scenario file's repetitive path with every solver");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; see scenarios/)")->required();
@@ -92,6 +111,7 @@ int main(int argc, char** argv) {
 
   try {
     if (bench_ik_cmd->parsed()) return srsplan::app::RunBenchIk(bench_ik);
+    if (bench_clearance_cmd->parsed()) return srsplan::app::RunBenchClearance(bench_clearance);
     if (run_cmd->parsed()) return srsplan::app::RunScenario(run);
     if (model_cmd->parsed()) return srsplan::app::RunModel(model);
     if (reference_cmd->parsed()) {

@@ -1,5 +1,6 @@
 #include "app/model_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "ik/package_path.h"
 #include "ik/srs_structure.h"
 #include "scene/mesh_loader.h"
+#include "scene/robot_geometry.h"
 
 namespace srsplan::app {
 
@@ -91,6 +93,17 @@ int RunModel(const ModelArgs& args) {
     meshes.push_back(r);
   }
 
+  // The capsules fitted to the collision geometry (the scene's link model), when every mesh loads.
+  std::optional<RobotGeometry> geometry;
+  std::string geometry_error;
+  if (broken == 0) {
+    try {
+      geometry = RobotGeometry::FromModel(model);
+    } catch (const ModelError& e) {
+      geometry_error = e.what();
+    }
+  }
+
   if (!args.json_path.empty()) {
     nlohmann::json j;
     j["name"] = model.name();
@@ -124,6 +137,17 @@ int RunModel(const ModelArgs& args) {
                           {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
     }
     j["srs"] = s;
+    j["capsules"] = nlohmann::json::array();
+    if (geometry) {
+      for (const auto& l : geometry->links()) {
+        j["capsules"].push_back({{"link", l.name},
+                                 {"body", l.body},
+                                 {"radius_mm", 1e3 * l.capsule.radius_m},
+                                 {"length_mm", 1e3 * (l.capsule.b_m - l.capsule.a_m).norm()},
+                                 {"a_m", ToVector(l.capsule.a_m)},
+                                 {"b_m", ToVector(l.capsule.b_m)}});
+      }
+    }
     j["meshes"] = nlohmann::json::array();
     for (const auto& m : meshes) {
       j["meshes"].push_back({{"link", m.shape->link_name},
@@ -165,6 +189,20 @@ int RunModel(const ModelArgs& args) {
       const auto& X = measured->X_BC;
       std::printf("  paper frame C in the base frame: origin %s m, x %s, y %s, z %s\n", Vec(X.translation()).c_str(),
                   Vec(X.linear().col(0)).c_str(), Vec(X.linear().col(1)).c_str(), Vec(X.linear().col(2)).c_str());
+    }
+    if (geometry) {
+      std::printf("collision capsules (fitted to each body's collision geometry, in its frame):\n");
+      for (const auto& l : geometry->links()) {
+        std::printf("  %-16s radius %6.1f mm, segment %6.1f mm from %s to %s m%s\n", l.name.c_str(),
+                    1e3 * l.capsule.radius_m, 1e3 * (l.capsule.b_m - l.capsule.a_m).norm(), Vec(l.capsule.a_m).c_str(),
+                    Vec(l.capsule.b_m).c_str(),
+                    std::find(geometry->elbow_links().begin(), geometry->elbow_links().end(),
+                              &l - geometry->links().data()) != geometry->elbow_links().end()
+                        ? "  (elbow link)"
+                        : "");
+      }
+    } else if (!geometry_error.empty()) {
+      std::printf("collision capsules: none (%s)\n", geometry_error.c_str());
     }
     std::printf("meshes: %zu (%d missing or broken)\n", meshes.size(), broken);
     for (const auto& m : meshes) {

@@ -1,5 +1,6 @@
 #include "app/run_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -88,10 +89,46 @@ planner::RunResults Solve(const Scenario& s, bool show_progress) {
   }
 }
 
-nlohmann::json SolversJson(const std::vector<SolverOutcome>& outcomes) {
+nlohmann::json SolversJson(const planner::RunResults& results) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& o : outcomes) j[o.label] = SolverMetricsJson(o.metrics);
+  for (const auto& o : results.solvers) j[o.label] = SolverMetricsJson(o, results);
   return j;
+}
+
+std::string Mm(double m) {
+  char buf[32];
+  if (!std::isfinite(m)) return "-";
+  std::snprintf(buf, sizeof buf, "%.1f", 1e3 * m);
+  return buf;
+}
+
+void PrintClearanceTable(const planner::RunResults& results) {
+  if (!results.world) return;
+  std::printf("  clearance to the scene (%zu obstacles, %s links):\n", results.world->obstacles().size(),
+              to_string(results.world->options().model).c_str());
+  std::printf("  %-16s %13s %15s %10s %14s  %s\n", "solver", "min_clear_mm", "elbow_clear_mm", "collisions",
+              "mesh_min_mm", "first collision / q0");
+  for (const auto& o : results.solvers) {
+    const TrajectoryClearance& c = *o.clearance;
+    std::string note;
+    if (c.first_collision) {
+      note = "point " + std::to_string(c.first_collision->point) + (c.first_collision->between ? " (between points)" : "") +
+             ": " + c.first_collision->link + " / " + c.first_collision->obstacle;
+    }
+    if (o.q0_search) {
+      char buf[160];
+      const auto& q = *o.q0_search;
+      if (q.improved) {
+        std::snprintf(buf, sizeof buf, "q0: auto, swivel %.1f deg, +%.1f mm over q0 = 0", q.swivel_rad * 180 / M_PI,
+                      1e3 * (q.min_clearance_m - q.baseline_min_clearance_m));
+      } else {
+        std::snprintf(buf, sizeof buf, "q0: auto kept q0 = 0 (no swivel did better)");
+      }
+      note += (note.empty() ? "" : "; ") + std::string(buf);
+    }
+    std::printf("  %-16s %13s %15s %10d %14s  %s\n", o.label.c_str(), Mm(c.min_clearance_m).c_str(),
+                Mm(c.min_elbow_clearance_m).c_str(), c.collision_points, Mm(c.mesh_min_clearance_m).c_str(), note.c_str());
+  }
 }
 
 // Writes one run's files into `dir` and returns its metrics.json object.
@@ -102,7 +139,9 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
   fs::create_directories(dir);
   for (const auto& o : outcomes) {
     WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
+    if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
   }
+  if (s.spec.scene) WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
   if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
   nlohmann::json j;
   j["scenario"] = s.name;
@@ -128,7 +167,8 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
   nlohmann::json names = nlohmann::json::object();
   for (const auto& o : outcomes) names[o.label] = o.solver_name;
   j["solver_names"] = names;
-  j["solvers"] = SolversJson(outcomes);
+  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, results);
+  j["solvers"] = SolversJson(results);
   WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
   if (s.plots) {
     PlotSpec spec;
@@ -137,6 +177,8 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
     spec.num_joints = s.model->num_joints();
     spec.closed = path.closed;
     spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task);
+    spec.scene = s.spec.scene.has_value();
+    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
     WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
   }
   return j;
@@ -194,6 +236,7 @@ int RunScenario(const RunArgs& args) {
     const Scenario& s = plan.runs[i];
     const std::string name = s.run_name.empty() ? s.name : s.run_name;
     PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
+    PrintClearanceTable(results[i]);
   }
   std::printf("results: %s\n", staged.target().string().c_str());
   for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());

@@ -1,7 +1,9 @@
 #include "app/run_results.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace srsplan::app {
 
@@ -59,7 +61,8 @@ std::string DriftCsv(const std::vector<SolverOutcome>& outcomes) {
   return out;
 }
 
-nlohmann::json SolverMetricsJson(const planner::PathMetrics& m) {
+nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results) {
+  const planner::PathMetrics& m = outcome.metrics;
   nlohmann::json j;
   j["drift_per_cycle_rad"] = m.drift_per_cycle_rad;
   j["final_drift_rad"] = m.final_drift_rad ? nlohmann::json(*m.final_drift_rad) : nlohmann::json(nullptr);
@@ -76,7 +79,171 @@ nlohmann::json SolverMetricsJson(const planner::PathMetrics& m) {
   j["elbow_max_displacement_mm"] = m.elbow_max_displacement_mm;
   j["elbow_path_length_mm"] = m.elbow_path_length_mm;
   j["w_avg"] = m.w_avg;
+  if (outcome.clearance) {
+    const TrajectoryClearance& c = *outcome.clearance;
+    const auto& links = results.geometry->links();
+    const auto& obstacles = results.world->obstacles();
+    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    j["min_clearance_m"] = finite(c.min_clearance_m);
+    j["min_clearance_point"] = c.min_clearance_point;
+    j["min_elbow_clearance_m"] = finite(c.min_elbow_clearance_m);
+    j["collision_points"] = c.collision_points;
+    if (c.first_collision) {
+      j["first_collision"] = {{"point", c.first_collision->point},
+                              {"between_points", c.first_collision->between},
+                              {"link", c.first_collision->link},
+                              {"obstacle", c.first_collision->obstacle},
+                              {"self", c.first_collision->self}};
+    } else {
+      j["first_collision"] = nullptr;
+    }
+    j["mesh_min_clearance_m"] = finite(c.mesh_min_clearance_m);
+    if (c.mesh_closest_link >= 0) {
+      j["mesh_closest"] = {{"link", links[static_cast<std::size_t>(c.mesh_closest_link)].name},
+                           {"obstacle", c.mesh_closest_obstacle >= 0
+                                            ? obstacles[static_cast<std::size_t>(c.mesh_closest_obstacle)].name
+                                            : std::string()}};
+    }
+    j["min_clearance_between_points_m"] = finite(c.min_clearance_between_m);
+    j["motion_checks"] = c.motion_checks;
+  }
+  if (outcome.q0_search) {
+    const planner::Q0SearchResult& q = *outcome.q0_search;
+    j["q0_search"] = {{"q0", std::vector<double>(q.q0.data(), q.q0.data() + q.q0.size())},
+                      {"improved", q.improved},
+                      {"swivel_rad", std::isfinite(q.swivel_rad) ? nlohmann::json(q.swivel_rad) : nlohmann::json(nullptr)},
+                      {"min_clearance_m", q.min_clearance_m},
+                      {"baseline_min_clearance_m", q.baseline_min_clearance_m},
+                      {"gain_m", q.min_clearance_m - q.baseline_min_clearance_m},
+                      {"evaluations", q.evaluations}};
+  }
   return j;
+}
+
+std::string ClearanceCsv(const planner::RunResults& results, const SolverOutcome& outcome) {
+  const auto& links = results.geometry->links();
+  const auto& obstacles = results.world->obstacles();
+  std::string out = "index,min_clearance_m,elbow_clearance_m,closest_link,closest_obstacle,collision";
+  for (const auto& l : links) out += ",d_" + l.name;
+  out += "\n";
+  const auto& points = outcome.clearance->points;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const PointClearance& p = points[i];
+    out += std::to_string(i);
+    Append(&out, p.min_clearance_m);
+    Append(&out, p.elbow_clearance_m);
+    out += "," + (p.closest_link >= 0 ? links[static_cast<std::size_t>(p.closest_link)].name : std::string());
+    out += "," + (p.closest_obstacle >= 0 ? obstacles[static_cast<std::size_t>(p.closest_obstacle)].name : std::string());
+    out += (p.collision || p.motion_collision) ? ",1" : ",0";
+    for (const double d : p.link_distance_m) Append(&out, d);
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json SceneJson(const planner::SceneSpec& scene, const planner::RunResults& results) {
+  nlohmann::json j;
+  j["collision_model"] = to_string(scene.world.model);
+  j["clearance_margin_m"] = scene.world.clearance_margin_m;
+  j["motion_step_rad"] = scene.check.motion.max_step_rad;
+  nlohmann::json links = nlohmann::json::array(), elbow = nlohmann::json::array();
+  for (const auto& l : results.geometry->links()) links.push_back(l.name);
+  for (const int i : results.geometry->elbow_links()) elbow.push_back(results.geometry->link(i).name);
+  j["links"] = links;
+  j["elbow_links"] = elbow;
+  j["capsules"] = nlohmann::json::array();
+  for (const auto& l : results.geometry->links()) {
+    j["capsules"].push_back({{"link", l.name},
+                             {"a_m", {l.capsule.a_m.x(), l.capsule.a_m.y(), l.capsule.a_m.z()}},
+                             {"b_m", {l.capsule.b_m.x(), l.capsule.b_m.y(), l.capsule.b_m.z()}},
+                             {"radius_m", l.capsule.radius_m}});
+  }
+  j["obstacles"] = nlohmann::json::array();
+  for (const Obstacle& o : scene.obstacles) {
+    const Eigen::Quaterniond q(o.X_BO.linear());
+    const Eigen::Vector3d p = o.X_BO.translation();
+    nlohmann::json e = {{"name", o.name},
+                        {"shape", to_string(o.shape)},
+                        {"position_m", {p.x(), p.y(), p.z()}},
+                        {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+    switch (o.shape) {
+      case ObstacleShape::kBox: e["size_m"] = {o.size_m.x(), o.size_m.y(), o.size_m.z()}; break;
+      case ObstacleShape::kSphere: e["radius_m"] = o.radius_m; break;
+      case ObstacleShape::kCylinder:
+      case ObstacleShape::kCapsule:
+        e["radius_m"] = o.radius_m;
+        e["length_m"] = o.length_m;
+        break;
+      case ObstacleShape::kPlane: break;
+      case ObstacleShape::kMesh:
+        e["mesh_file"] = std::filesystem::absolute(o.mesh_file).lexically_normal().string();
+        e["scale"] = {o.scale.x(), o.scale.y(), o.scale.z()};
+        break;
+    }
+    j["obstacles"].push_back(e);
+  }
+  return j;
+}
+
+std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
+  std::string out = "x_m,y_m\n";
+  auto point = [&](const Eigen::Vector3d& p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g\n", p.x(), p.y());
+    out += buf;
+  };
+  auto segment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    point(a);
+    point(b);
+    out += "\n";
+  };
+  // A circle of radius r about the frame's z axis at height z (in the frame), as 48 segments.
+  auto circle = [&](const Eigen::Isometry3d& X, double r, double z) {
+    for (int k = 0; k <= 48; ++k) {
+      const double t = 2 * M_PI * k / 48;
+      point(X * Eigen::Vector3d(r * std::cos(t), r * std::sin(t), z));
+    }
+    out += "\n";
+  };
+  for (const Obstacle& o : scene.obstacles) {
+    const Eigen::Isometry3d& X = o.X_BO;
+    switch (o.shape) {
+      case ObstacleShape::kBox: {
+        const Eigen::Vector3d h = 0.5 * o.size_m;
+        for (int a = 0; a < 3; ++a) {  // the 12 edges: along axis a, at the 4 corners of the other two
+          for (int s1 : {-1, 1}) {
+            for (int s2 : {-1, 1}) {
+              Eigen::Vector3d p0, p1;
+              const int b = (a + 1) % 3, c = (a + 2) % 3;
+              p0[a] = -h[a];
+              p1[a] = h[a];
+              p0[b] = p1[b] = s1 * h[b];
+              p0[c] = p1[c] = s2 * h[c];
+              segment(X * p0, X * p1);
+            }
+          }
+        }
+        break;
+      }
+      case ObstacleShape::kSphere: circle(Eigen::Isometry3d(Eigen::Translation3d(X.translation())), o.radius_m, 0.0); break;
+      case ObstacleShape::kCylinder:
+      case ObstacleShape::kCapsule:
+        circle(X, o.radius_m, -0.5 * o.length_m);
+        circle(X, o.radius_m, 0.5 * o.length_m);
+        segment(X * Eigen::Vector3d(0, 0, -0.5 * o.length_m), X * Eigen::Vector3d(0, 0, 0.5 * o.length_m));
+        break;
+      case ObstacleShape::kPlane: break;  // the table top: not an outline
+      case ObstacleShape::kMesh:
+        for (const auto& t : o.mesh.triangles) {
+          for (int e = 0; e < 3; ++e) {
+            segment(X * o.mesh.vertices[static_cast<std::size_t>(t[e])],
+                    X * o.mesh.vertices[static_cast<std::size_t>(t[(e + 1) % 3])]);
+          }
+        }
+        break;
+    }
+  }
+  return out;
 }
 
 }  // namespace srsplan::app

@@ -38,7 +38,21 @@ std::string TrajectoryCsv(const RobotModel& model, const planner::CartesianPath&
 /** drift.csv: cycle k = 1..cycles and ||Θ(k) - Θ(0)||_2 of each solver (closed paths only). */
 std::string DriftCsv(const std::vector<SolverOutcome>& outcomes);
 
-/** The per-solver object of metrics.json, with exactly the key names the README documents. */
-nlohmann::json SolverMetricsJson(const planner::PathMetrics& m);
+/** The per-solver object of metrics.json, with exactly the key names the README documents (the
+ *  clearance keys and `q0_search` when the run has a scene). */
+nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results);
+
+/** clearance_<label>.csv: one row per path point: `index, min_clearance_m, elbow_clearance_m,
+ *  closest_link, closest_obstacle, collision` (0/1: the point, or the motion reaching it, collides), then
+ *  `d_<link>` per link (signed distance to its nearest obstacle, m). */
+std::string ClearanceCsv(const planner::RunResults& results, const SolverOutcome& outcome);
+
+/** metrics.json's `scene` object: the collision model, the margin, the links (in the CSV's order), the
+ *  elbow links and every obstacle with its shape and pose. */
+nlohmann::json SceneJson(const planner::SceneSpec& scene, const planner::RunResults& results);
+
+/** scene_topview.csv: the obstacles' outlines seen from above (x_m, y_m; a blank line between
+ *  polylines), for the plots. */
+std::string SceneTopViewCsv(const planner::SceneSpec& scene);
 
 }  // namespace srsplan::app

@@ -11,6 +11,9 @@
 
 #include "app/yaml_reader_internal.h"
 #include "ik/srs_structure.h"
+#include "scene/collision_world.h"
+#include "scene/motion_check.h"
+#include "scene/obstacle.h"
 
 namespace srsplan::app {
 
@@ -138,6 +141,7 @@ Eigen::VectorXd Joints(const Ctx& ctx, const YAML::Node& node, const std::string
 // A solver entry being read: the config and the name the entry asked for.
 struct SolverBuild {
   SolverConfig config;
+  bool q0_auto{false};
   std::string requested;
   std::optional<bool> exact, fallback;  // SRS flags given explicitly
   std::optional<TracIkSolveType> tracik_type;
@@ -201,8 +205,16 @@ const Section<SolverBuild>& TracIkSection() {
 const Section<SolverBuild>& SrsSection() {
   static const Section<SolverBuild> s{{
       SolverNameField(),
-      {"q0", "zeros", "q0 of the first mapping (a joint list like `initial_joints`)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) { b->config.srs.q0 = Joints(c, n, f, true); }},
+      {"q0", "zeros",
+       "q0 of the first mapping (a joint list like `initial_joints`), or `auto`: the q0 whose path keeps the largest "
+       "minimum clearance to the scene (a search over the elbow's swivel; needs `scene`)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
+         if (n.IsScalar() && n.Scalar() == "auto") {
+           b->q0_auto = true;
+         } else {
+           b->config.srs.q0 = Joints(c, n, f, true);
+         }
+       }},
       {"eps1", Num(SrsSolverOptions{}.eps1), "ε1 of Eq. (14)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.srs.eps1 = internal::Positive(c.doc, n, f);
@@ -295,7 +307,7 @@ planner::SolverRunSpec ParseSolver(Ctx& ctx, const std::string& label, const YAM
       break;
     }
   }
-  return {label, c};
+  return {label, c, b.q0_auto};
 }
 
 bool IsLabel(const std::string& s) {
@@ -568,11 +580,225 @@ planner::CartesianTask ReadTask(Ctx& ctx, const YAML::Node& node, const Eigen::V
   return b.task;
 }
 
+
+// --- scene --------------------------------------------------------------------------------------
+
+// An obstacle being read.
+struct ObstacleBuild {
+  Obstacle obstacle;
+  int shapes{0};  // shape keys given (exactly one is allowed)
+  std::string shape_field;
+};
+
+template <ObstacleShape kShape>
+void SetShape(Ctx& c, const std::string& f, ObstacleBuild* b) {
+  if (++b->shapes > 1) {
+    c.doc.Fail(f, "expected one shape per obstacle, but " + b->shape_field + " was given too");
+  }
+  b->shape_field = f;
+  b->obstacle.shape = kShape;
+}
+
+const Section<ObstacleBuild>& RadiusLengthSection(bool with_length) {
+  static const Section<ObstacleBuild> radius{{
+      {"radius_m", "required", "> 0",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.radius_m = internal::Positive(c.doc, n, f); },
+       "a positive number"},
+  }};
+  static const Section<ObstacleBuild> radius_length{{
+      radius.fields[0],
+      {"length_m", "required", "> 0, along the obstacle's z axis (a capsule's segment; its caps add the radius)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.length_m = internal::Positive(c.doc, n, f); },
+       "a positive number"},
+  }};
+  return with_length ? radius_length : radius;
+}
+
+const Section<ObstacleBuild>& ObstacleSection() {
+  static const Section<ObstacleBuild> s{{
+      {"name", "required", "names the obstacle in results and messages (unique)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.name = internal::Name(c.doc, n, f); },
+       "a name"},
+      {"position_m", "[0, 0, 0]", "the obstacle frame's origin in the base frame",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         b->obstacle.X_BO.translation() = internal::Vector3(c.doc, n, f);
+       }},
+      {"rpy_rad", "[0, 0, 0]", "its orientation, URDF's R = Rz(yaw) Ry(pitch) Rx(roll) (or `quaternion_wxyz`)", nullptr},
+      {"quaternion_wxyz", "[1, 0, 0, 0]", "its orientation as a quaternion (or `rpy_rad`)", nullptr},
+      {"box", "", "`{size_m: [x, y, z]}`: full edge lengths, centred on the frame",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kBox>(c, f, b);
+         internal::CheckMap(c.doc, n, f, {"size_m"});
+         if (!Has(n, "size_m")) c.doc.Fail(Join(f, "size_m"), "missing (expected [x, y, z])");
+         const Eigen::Vector3d size = internal::Vector3(c.doc, Child(n, "size_m"), Join(f, "size_m"));
+         for (int i = 0; i < 3; ++i) {
+           if (!(size[i] > 0)) c.doc.Fail(Index(Join(f, "size_m"), static_cast<std::size_t>(i)), "expected a positive number, got " + Fmt(size[i]));
+         }
+         b->obstacle.size_m = size;
+       }},
+      {"sphere", "", "`{radius_m}`",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kSphere>(c, f, b);
+         RadiusLengthSection(false).Read(c, n, f, b);
+       }},
+      {"cylinder", "", "`{radius_m, length_m}` along the frame's z axis",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kCylinder>(c, f, b);
+         RadiusLengthSection(true).Read(c, n, f, b);
+       }},
+      {"capsule", "", "`{radius_m, length_m}` along the frame's z axis",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kCapsule>(c, f, b);
+         RadiusLengthSection(true).Read(c, n, f, b);
+       }},
+      {"plane", "", "`{}`: the half-space below the frame's x-y plane (normal +z), e.g. a table top",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kPlane>(c, f, b);
+         if (!n.IsNull()) internal::CheckMap(c.doc, n, f, {});
+       }},
+      {"mesh", "", "`{file, scale: [sx, sy, sz]}`: STL, OBJ or DAE through assimp, the file relative to the scenario",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         SetShape<ObstacleShape::kMesh>(c, f, b);
+         internal::CheckMap(c.doc, n, f, {"file", "scale"});
+         if (!Has(n, "file")) c.doc.Fail(Join(f, "file"), "missing (expected a mesh file)");
+         b->obstacle.mesh_file = c.doc.Resolve(internal::Text(c.doc, Child(n, "file"), Join(f, "file")));
+         if (Has(n, "scale")) {
+           const Eigen::Vector3d scale = internal::Vector3(c.doc, Child(n, "scale"), Join(f, "scale"));
+           for (int i = 0; i < 3; ++i) {
+             if (!(scale[i] > 0)) c.doc.Fail(Index(Join(f, "scale"), static_cast<std::size_t>(i)), "expected a positive number, got " + Fmt(scale[i]));
+           }
+           b->obstacle.scale = scale;
+         }
+         try {
+           LoadObstacleMesh(&b->obstacle);
+         } catch (const ModelError& e) {
+           c.doc.Fail(Join(f, "file"), e.what());
+         }
+       }},
+  }};
+  return s;
+}
+
+std::vector<std::string> ShapeKeys() { return {"box", "sphere", "cylinder", "capsule", "plane", "mesh"}; }
+
+Obstacle ReadObstacle(Ctx& ctx, const YAML::Node& node, const std::string& field) {
+  ObstacleBuild b;
+  ObstacleSection().Read(ctx, node, field, &b);
+  if (b.shapes == 0) ctx.doc.Fail(field, "expected a shape: one of " + Joined(ShapeKeys()));
+  b.obstacle.X_BO.linear() = internal::Orientation(ctx.doc, node, field).toRotationMatrix();
+  if (const auto problem = ValidateObstacle(b.obstacle)) ctx.doc.Fail(b.shape_field, *problem);
+  return b.obstacle;
+}
+
+std::pair<std::string, std::string> NamePair(Ctx& c, const YAML::Node& n, const std::string& f) {
+  const auto names = n.IsSequence() && n.size() == 2 ? std::vector<std::string>{internal::Text(c.doc, n[0], Index(f, 0)),
+                                                                                 internal::Text(c.doc, n[1], Index(f, 1))}
+                                                     : std::vector<std::string>{};
+  if (names.empty()) c.doc.Fail(f, "expected a pair of link names [a, b], got " + internal::Describe(n));
+  return {names[0], names[1]};
+}
+
+std::vector<std::pair<std::string, std::string>> NamePairs(Ctx& c, const YAML::Node& n, const std::string& f) {
+  if (!n.IsSequence()) c.doc.Fail(f, "expected a list of link-name pairs [[a, b], ...], got " + internal::Describe(n));
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(NamePair(c, n[i], Index(f, i)));
+  return out;
+}
+
+const Section<planner::SceneSpec>& SelfCollisionSection() {
+  using S = SelfCollisionOptions;
+  static const Section<planner::SceneSpec> s{{
+      {"enabled", YesNo(S{}.enabled), "check the robot against itself",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.self_collision.enabled = internal::Bool(c.doc, n, f);
+       }},
+      {"samples", Int(S{}.samples), "random configurations that find the pairs never or always in contact (skipped)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.self_collision.samples = static_cast<int>(internal::Integer(c.doc, n, f, 0, 10'000'000));
+       }},
+      {"seed", Int(static_cast<long long>(S{}.seed)), "seed of those samples",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.self_collision.seed = static_cast<std::uint64_t>(internal::Integer(c.doc, n, f, 0, 0x7FFFFFFFFFFFFFFFLL));
+       }},
+      {"skip", "[]", "link pairs `[[a, b], ...]` never checked",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.self_collision.skip = NamePairs(c, n, f);
+       }},
+      {"check", "[]", "link pairs always checked (adjacent ones included)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.self_collision.check = NamePairs(c, n, f);
+       }},
+  }};
+  return s;
+}
+
+const Section<planner::SceneSpec>& SceneSection() {
+  static const Section<planner::SceneSpec> s{{
+      {"obstacles", "[]", "obstacles (fields below), in the base frame",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         if (!n.IsSequence()) c.doc.Fail(f, "expected a list of obstacles, got " + internal::Describe(n));
+         for (std::size_t i = 0; i < n.size(); ++i) b->obstacles.push_back(ReadObstacle(c, n[i], Index(f, i)));
+       }},
+      {"margin_m", Num(CollisionWorldOptions{}.clearance_margin_m),
+       "a link within this of an obstacle counts as a collision (and is drawn red in the report)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->world.clearance_margin_m = internal::NonNegative(c.doc, n, f);
+       }},
+      {"ignore", "[]", "link-obstacle pairs `[{link, obstacle}, ...]` never checked (e.g. the base on the table)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         if (!n.IsSequence()) c.doc.Fail(f, "expected a list of {link, obstacle}, got " + internal::Describe(n));
+         for (std::size_t i = 0; i < n.size(); ++i) {
+           const std::string pf = Index(f, i);
+           internal::CheckMap(c.doc, n[i], pf, {"link", "obstacle"});
+           if (!Has(n[i], "link") || !Has(n[i], "obstacle")) c.doc.Fail(pf, "expected {link, obstacle}");
+           b->world.ignored_pairs.push_back({internal::Text(c.doc, Child(n[i], "link"), Join(pf, "link")),
+                                             internal::Text(c.doc, Child(n[i], "obstacle"), Join(pf, "obstacle"))});
+         }
+       }},
+      {"self_collision", "", "self-collision (fields below)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) { SelfCollisionSection().Read(c, n, f, b); }},
+      {"motion_step_rad", Num(MotionCheckOptions{}.max_step_rad),
+       "between path points the motion is checked at this largest joint step, so a collision between two samples "
+       "is not missed",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->check.motion.max_step_rad = internal::Positive(c.doc, n, f);
+       }},
+      {"mesh_at_closest", YesNo(TrajectoryCheckOptions{}.mesh_at_closest),
+       "also report the exact mesh distance at each path's closest point (`mesh_min_clearance_m`)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->check.mesh_at_closest = internal::Bool(c.doc, n, f);
+       }},
+      {"q0_coarse_samples", Int(planner::Q0SearchOptions{}.coarse_samples), "`q0: auto`: swivel angles tried around the turn",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->q0_search.coarse_samples = static_cast<int>(internal::Integer(c.doc, n, f, 1, 3600));
+       }},
+      {"q0_refine_steps", Int(planner::Q0SearchOptions{}.refine_steps), "`q0: auto`: golden-section steps around the best",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+         b->q0_search.refine_steps = static_cast<int>(internal::Integer(c.doc, n, f, 0, 1000));
+       }},
+  }};
+  return s;
+}
+
+planner::SceneSpec ReadScene(Ctx& ctx, const YAML::Node& node, const std::string& field, CollisionModel model) {
+  planner::SceneSpec scene;
+  scene.world.model = model;
+  SceneSection().Read(ctx, node, field, &scene);
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    if (!names.insert(scene.obstacles[i].name).second) {
+      ctx.doc.Fail(Join(Index(Join(field, "obstacles"), i), "name"), "duplicate obstacle name '" + scene.obstacles[i].name + "'");
+    }
+  }
+  return scene;
+}
+
 // --- the top level ------------------------------------------------------------------------------
 
 // A run being read.
 struct RunBuild {
   Scenario* s{nullptr};
+  CollisionModel collision{CollisionWorldOptions{}.model};
   const LoadOptions* options{nullptr};
   double srs_tolerance_m{1e-4};
   const YAML::Node* sweep_solvers{nullptr};  // a sweep file's solvers replace the run's
@@ -596,6 +822,12 @@ const Section<RunBuild>& RobotSection() {
          std::vector<std::string> dirs;
          for (std::size_t i = 0; i < n.size(); ++i) dirs.push_back(c.doc.Resolve(internal::Text(c.doc, n[i], Index(f, i))));
          b->s->robot.package_path = Joined(dirs, ":");
+       }},
+      {"collision", to_string(CollisionWorldOptions{}.model),
+       "the links' shape in clearance queries: `capsules` (fitted to the collision meshes), `convex` (their hulls) or "
+       "`mesh` (the meshes); the mesh distance is also reported at each path's closest point",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
+         b->collision = *ParseCollisionModel(internal::Choice(c.doc, n, f, {"capsules", "convex", "mesh"}));
        }},
       {"srs_tolerance_mm", Num(RobotArgs{}.srs_tolerance_mm),
        "how far axes that must meet may miss each other for the arm to count as SRS (answers are FK-checked)",
@@ -667,6 +899,19 @@ const Section<RunBuild>& TopSection() {
        "otherwise",
        nullptr, "a map of solver labels to options, e.g. {kdl: {}, srs: {}}"},
       {"task", "required", "the task (kinds below)", nullptr, "a map with kind: circle, square, screw, joint_line or waypoints"},
+      {"scene", "none", "obstacles and how the robot is checked against them (fields below)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
+         b->s->spec.scene = ReadScene(c, n, f, b->collision);
+       }},
+      {"scene_file", "none", "a YAML file holding a `scene` section's fields, shared by several scenarios (relative to "
+                             "this file; its mesh files relative to it)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
+         if (b->s->spec.scene) c.doc.Fail(f, "expected scene or scene_file, not both");
+         const std::string file = c.doc.Resolve(internal::Text(c.doc, n, f));
+         const Doc scene_doc(file);
+         Ctx scene_ctx{scene_doc, c.model, c.srs, c.srs_error};
+         b->s->spec.scene = ReadScene(scene_ctx, internal::ReadYaml(file), "", b->collision);
+       }},
       {"outputs", "", "outputs (fields below)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) { OutputsSection().Read(c, n, f, b); }},
   }};
@@ -699,6 +944,12 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
   }
   s.spec.task = ReadTask(ctx, Child(root, "task"), s.spec.initial_joints);
   s.spec.name = s.name;
+  for (const auto& entry : s.spec.solvers) {
+    if (entry.q0_auto && !s.spec.scene) {
+      doc.Fail("solvers." + entry.label + ".q0", "auto needs a scene (a scene or scene_file section): it maximises the "
+                                                 "clearance to its obstacles");
+    }
+  }
   return s;
 }
 
@@ -820,6 +1071,18 @@ std::string ScenarioReferenceMarkdown() {
       AddRows(RobotSection(), "", "robot.", &rows);
     } else if (f.key == "tolerances") {
       AddRows(TolerancesSection(), "", "tolerances.", &rows);
+    } else if (f.key == "scene") {
+      rows.push_back({"`scene`", f.default_text, f.meaning});
+      for (const auto& g : SceneSection().fields) {
+        if (g.key == "self_collision") {
+          AddRows(SelfCollisionSection(), "", "scene.self_collision.", &rows);
+        } else if (g.key == "obstacles") {
+          rows.push_back({"`scene.obstacles`", g.default_text, g.meaning});
+          AddRows(ObstacleSection(), "obstacle: ", "", &rows);
+        } else {
+          rows.push_back({"`scene." + g.key + "`", g.default_text, g.meaning});
+        }
+      }
     } else if (f.key == "outputs") {
       AddRows(OutputsSection(), "", "outputs.", &rows);
     } else if (f.key == "solvers") {
