@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -231,6 +232,134 @@ TEST(ScenarioRun, BadScenarioFilesFailWithTheirMessageAndLeaveNothingBehind) {
     for (const auto& e : fs::directory_iterator(tmp.path())) entries.push_back(e.path().filename().string());
     EXPECT_EQ(entries, std::vector<std::string>{"circle.yaml"}) << "no results, staging or parent folder left behind";
   }
+}
+
+TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
+  ScopedTempDir tmp("scenario_run");
+  const fs::path out = tmp / "pillar";
+  // Shortened like the screw test; TRAC-IK Distance capped by work on one thread.
+  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw_near_pillar.yaml") + "' --out '" + out.string() +
+                                           "' --set outputs.plots=false --set task.screw_points=80"
+                                           " --set task.reset_points=50"
+                                           " --set 'solvers.tracik_distance={timeout_ms: 600000, max_work: 1500, workers: 1}'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  const auto m = Metrics(out);
+  const auto& srs = m.at("solvers").at("srs");
+  EXPECT_EQ(srs.at("collision_points").get<int>(), 0);
+  EXPECT_TRUE(srs.at("first_collision").is_null());
+  EXPECT_GT(srs.at("min_clearance_m").get<double>(), 0.02);
+  EXPECT_GT(srs.at("mesh_min_clearance_m").get<double>(), 0.02);
+  for (const char* label : {"kdl", "tracik_distance"}) {
+    SCOPED_TRACE(label);
+    const auto& s = m.at("solvers").at(label);
+    EXPECT_GT(s.at("collision_points").get<int>(), 0);
+    EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
+    EXPECT_EQ(s.at("first_collision").at("obstacle").get<std::string>(), "pillar");
+  }
+  // The scene section and one clearance file per solver (a row per point, a column per link).
+  const auto& scene = m.at("scene");
+  EXPECT_EQ(scene.at("collision_model").get<std::string>(), "capsules");
+  ASSERT_EQ(scene.at("obstacles").size(), 1u);
+  EXPECT_EQ(scene["obstacles"][0].at("shape").get<std::string>(), "cylinder");
+  EXPECT_EQ(scene.at("elbow_links"), nlohmann::json({"iiwa_link_3", "iiwa_link_4"}));
+  const std::size_t links = scene.at("links").size();
+  const std::string csv = ReadText(out / "clearance_srs.csv");
+  EXPECT_EQ(Lines(out / "clearance_srs.csv"), 210u + 1u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.begin() + static_cast<long>(csv.find('\n')), ',')),
+            5 + links);
+}
+
+TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
+  ScopedTempDir tmp("scenario_run");
+  const fs::path out = tmp / "wall";
+  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
+                                           "' --set outputs.plots=false --set task.cycles=3 --solvers srs,srs_auto,kdl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::printf("%s", r.out.c_str());
+  const auto m = Metrics(out);
+  const auto& srs = m.at("solvers").at("srs");
+  const auto& automatic = m.at("solvers").at("srs_auto");
+  EXPECT_LT(srs.at("min_clearance_m").get<double>(), 0.0) << "q0 = 0 keeps the elbow above the tool, into the wall";
+  EXPECT_GT(automatic.at("min_clearance_m").get<double>(), 0.0);
+  EXPECT_EQ(automatic.at("collision_points").get<int>(), 0);
+  EXPECT_GE(automatic.at("min_clearance_m").get<double>(), automatic.at("q0_search").at("baseline_min_clearance_m").get<double>());
+  EXPECT_NEAR(automatic.at("q0_search").at("baseline_min_clearance_m").get<double>(), srs.at("min_clearance_m").get<double>(),
+              1e-9) << "the baseline is the q0 = 0 run";
+  EXPECT_TRUE(automatic.at("q0_search").at("improved").get<bool>());
+  EXPECT_LE(automatic.at("final_drift_rad").get<double>(), 1e-9);
+  EXPECT_LE(srs.at("final_drift_rad").get<double>(), 1e-9);
+  EXPECT_EQ(m.at("solver_names").at("srs_auto").get<std::string>(), "srs");
+}
+
+TEST(ScenarioRun, BadScenesNameTheFileAndTheField) {
+  const std::string robot = "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n";
+  const std::string body =
+      "initial_joints: {values: [0.526, -0.609, 0, -1.431, 0, -1.102, 0.526], convention: paper}\n"
+      "solvers: {kdl: {}}\ntask: {kind: circle, radius_m: 0.05, points_per_cycle: 8}\n";
+  const BadFile cases[] = {
+      {"unknown shape", robot + body + "scene: {obstacles: [{name: a, cube: {size_m: [1, 1, 1]}}]}\n",
+       "circle.yaml: scene.obstacles[0].cube: unknown key (expected one of: name, position_m, rpy_rad, quaternion_wxyz, box,"},
+      {"no shape", robot + body + "scene: {obstacles: [{name: a, position_m: [1, 0, 0]}]}\n",
+       "circle.yaml: scene.obstacles[0]: expected a shape: one of box, sphere, cylinder, capsule, plane, mesh"},
+      {"two shapes", robot + body + "scene: {obstacles: [{name: a, sphere: {radius_m: 0.1}, box: {size_m: [1, 1, 1]}}]}\n",
+       "circle.yaml: scene.obstacles[0].sphere: expected one shape per obstacle, but scene.obstacles[0].box was given too"},
+      {"non-positive size", robot + body + "scene: {obstacles: [{name: a, box: {size_m: [0.1, 0, 0.1]}, position_m: [1, 0, 0]}]}\n",
+       "circle.yaml: scene.obstacles[0].box.size_m[1]: expected a positive number, got 0"},
+      {"negative radius", robot + body + "scene: {obstacles: [{name: a, cylinder: {radius_m: -1, length_m: 1}}]}\n",
+       "circle.yaml: scene.obstacles[0].cylinder.radius_m: expected a positive number, got -1"},
+      {"missing mesh", robot + body + "scene: {obstacles: [{name: a, mesh: {file: nowhere.stl}}]}\n",
+       "circle.yaml: scene.obstacles[0].mesh.file: "},
+      {"duplicate names", robot + body +
+                              "scene: {obstacles: [{name: a, sphere: {radius_m: 0.1}, position_m: [1, 0, 0]},"
+                              " {name: a, sphere: {radius_m: 0.1}, position_m: [-1, 0, 0]}]}\n",
+       "circle.yaml: scene.obstacles[1].name: duplicate obstacle name 'a'"},
+      {"obstacle overlapping the start", robot + body +
+                                             "scene: {obstacles: [{name: post, cylinder: {radius_m: 0.05, length_m: 2}, "
+                                             "position_m: [-0.208, -0.121, 0.7]}]}\n",
+       "circle.yaml: initial_joints: the start configuration is in collision: link 'iiwa_link_"},
+      {"q0: auto without a scene", robot +
+                                       "initial_joints: {values: [0.526, -0.609, 0, -1.431, 0, -1.102, 0.526], convention: paper}\n"
+                                       "solvers: {srs: {q0: auto}}\ntask: {kind: circle, radius_m: 0.05}\n",
+       "circle.yaml: solvers.srs.q0: auto needs a scene"},
+      {"unknown link in ignore", robot + body +
+                                     "scene: {obstacles: [{name: t, plane: {}}], ignore: [{link: arm, obstacle: t}]}\n",
+       "circle.yaml: scene: "},
+      {"bad collision model", "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + ", collision: spheres}\n" + body,
+       "circle.yaml: robot.collision: expected one of capsules, convex, mesh, got spheres"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    ScopedTempDir tmp("scenario_run_bad_scene");
+    WriteText(tmp / "circle.yaml", c.yaml);
+    const fs::path out = tmp / "out";
+    const Cli r = RunSrsplan(tmp.path(), "run '" + (tmp / "circle.yaml").string() + "' --out '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(ScenarioRun, ASceneFileIsSharedAndItsMeshesResolveAgainstIt) {
+  ScopedTempDir tmp("scenario_run");
+  // A table top and a mesh obstacle (a COLLADA triangle written in millimetres) in a shared scene file.
+  WriteText(tmp / "shared/parts/tri.dae", srsplan::testing::TriangleDaeMillimetres(100, 100));
+  WriteText(tmp / "shared/scene.yaml",
+            "obstacles:\n"
+            "  - {name: table, plane: {}, position_m: [0, 0, -0.01]}\n"
+            "  - {name: tri, mesh: {file: parts/tri.dae, scale: [1, 1, 1]}, position_m: [0.6, 0.6, 0.2]}\n"
+            "ignore: [{link: iiwa_link_0, obstacle: table}]\n");
+  WriteText(tmp / "run.yaml", "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n"
+                              "initial_joints: {values: [0.526, -0.609, 0, -1.431, 0, -1.102, 0.526], convention: paper}\n"
+                              "solvers: {srs: {}}\ntask: {kind: circle, radius_m: 0.05, points_per_cycle: 8}\n"
+                              "scene_file: shared/scene.yaml\noutputs: {plots: false}\n");
+  const fs::path out = tmp / "out";
+  const Cli r = RunSrsplan(tmp.path(), "run '" + (tmp / "run.yaml").string() + "' --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = Metrics(out);
+  ASSERT_EQ(m.at("scene").at("obstacles").size(), 2u);
+  EXPECT_EQ(m["scene"]["obstacles"][1].at("mesh_file").get<std::string>(), (tmp / "shared/parts/tri.dae").string());
+  EXPECT_EQ(m.at("solvers").at("srs").at("collision_points").get<int>(), 0);
 }
 
 TEST(ScenarioRun, EveryRegisteredSolverNameRoundTripsIntoMetrics) {

@@ -1,0 +1,81 @@
+// CLI tests of `srsplan bench clearance`: the JSON it writes, the same numbers for the same seed, and
+// its verdicts consistent with `srsplan run` on the scenario itself (the scenario's own obstacles stay
+// in every random scene, so a solver whose run hits them is never collision-free here).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_support.h"
+
+namespace srsplan {
+namespace {
+
+namespace fs = std::filesystem;
+using srsplan::testing::ReadText;
+using srsplan::testing::RunSrsplan;
+using srsplan::testing::ScopedTempDir;
+
+const std::string kShort =
+    " --set task.screw_points=40 --set task.reset_points=20 --solvers kdl,srs --random-obstacles 4 --seed 3 --quiet";
+
+TEST(BenchClearance, WritesTheFiguresAndRepeatsThemForTheSameSeed) {
+  ScopedTempDir tmp("bench_clearance");
+  const std::string scenario = SRSPLAN_SOURCE_DIR "/scenarios/screw_near_pillar.yaml";
+  const fs::path a = tmp / "a.json", b = tmp / "b.json";
+  auto r = RunSrsplan(tmp.path(), "bench clearance '" + scenario + "'" + kShort + " --json '" + a.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("collision_free_share"));
+  r = RunSrsplan(tmp.path(), "bench clearance '" + scenario + "'" + kShort + " --json '" + b.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto ja = nlohmann::json::parse(ReadText(a)), jb = nlohmann::json::parse(ReadText(b));
+  EXPECT_EQ(ja.at("scenario"), "screw_near_pillar");
+  EXPECT_EQ(ja.at("scenes").get<int>(), 4);
+  EXPECT_EQ(ja.at("seed").get<int>(), 3);
+  ASSERT_EQ(ja.at("solvers").size(), 2u);
+  EXPECT_EQ(ja.at("solvers"), jb.at("solvers")) << "same seed, same scenes, same figures";
+  for (const auto& s : ja["solvers"]) {
+    for (const char* key : {"name", "collision_free_share", "mean_min_clearance_m", "mean_min_elbow_clearance_m"}) {
+      EXPECT_TRUE(s.contains(key)) << key;
+    }
+    EXPECT_GE(s.at("collision_free_share").get<double>(), 0.0);
+    EXPECT_LE(s.at("collision_free_share").get<double>(), 1.0);
+  }
+  // KDL's elbow hits the scenario's own pillar (srsplan run says so): never collision-free here.
+  EXPECT_EQ(ja["solvers"][0].at("name"), "kdl");
+  EXPECT_EQ(ja["solvers"][0].at("collision_free_share").get<double>(), 0.0);
+  EXPECT_LT(ja["solvers"][0].at("mean_min_clearance_m").get<double>(), 0.0);
+  // SRS's path keeps clear of the pillar: its mean minimum clearance cannot exceed its clearance to it.
+  EXPECT_LE(ja["solvers"][1].at("mean_min_clearance_m").get<double>(), 0.051);
+
+  // The pillar scenario's figures are its pillar's (random obstacles keep clear of the start, where SRS's
+  // elbow stays): another seed is seen on the plain screw task, whose nearest obstacle is a random one.
+  const std::string plain = SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
+  const std::string unseeded = kShort.substr(0, kShort.find(" --seed"));
+  std::vector<nlohmann::json> by_seed;
+  for (const char* seed : {"3", "4"}) {
+    const fs::path c = tmp / (std::string("plain_") + seed + ".json");
+    r = RunSrsplan(tmp.path(), "bench clearance '" + plain + "'" + unseeded + " --seed " + seed + " --quiet --json '" +
+                                   c.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    by_seed.push_back(nlohmann::json::parse(ReadText(c)).at("solvers"));
+  }
+  EXPECT_NE(by_seed[0], by_seed[1]) << "another seed, other scenes";
+}
+
+TEST(BenchClearance, BadArguments) {
+  ScopedTempDir tmp("bench_clearance");
+  const std::string scenario = SRSPLAN_SOURCE_DIR "/scenarios/screw_near_pillar.yaml";
+  auto r = RunSrsplan(tmp.path(), "bench clearance '" + scenario + "' --random-obstacles 0 --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, ::testing::HasSubstr("--random-obstacles"));
+  r = RunSrsplan(tmp.path(), "bench clearance '" + (tmp / "none.yaml").string() + "' --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, ::testing::HasSubstr("none.yaml: cannot read the scenario file"));
+}
+
+}  // namespace
+}  // namespace srsplan
