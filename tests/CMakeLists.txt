@@ -1,16 +1,14 @@
-# One GoogleTest executable per *_test.cpp (one test file per unit), registered with CTest.
+# The GoogleTest suite: one test file per unit (tests/*_test.cpp), linked into one executable so the
+# suite links once (CI's time goes to compiling, not to linking thirty copies of FCL and assimp), and
+# every test registered with CTest on its own so `ctest -j` runs them in parallel.
 include(GoogleTest)
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-foreach(source ${SRSPLAN_TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE srsplan_app_core GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
-  srsplan_warnings(${name})
-  # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
-  if(name MATCHES "^scene_")
-    target_link_libraries(${name} PRIVATE fcl)
-  endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endforeach()
+add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES})
+# The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
+target_link_libraries(srsplan_tests PRIVATE srsplan_app_core fcl GTest::gtest_main GTest::gmock)
+target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                 SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
+srsplan_warnings(srsplan_tests)
+# The CLI tests run the srsplan binary.
+add_dependencies(srsplan_tests srsplan)
+gtest_discover_tests(srsplan_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
