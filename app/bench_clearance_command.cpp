@@ -26,15 +26,6 @@ struct Tally {
   double sum_min{0}, sum_elbow{0};
 };
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (item.empty()) throw std::invalid_argument("--solvers: empty solver name in '" + list + "'");
-    out.push_back(item);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -43,7 +34,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   if (args.obstacles_per_scene <= 0) throw std::invalid_argument("--obstacles-per-scene: expected a positive number");
   LoadOptions load;
   load.set = args.set;
-  load.solvers = SplitList(args.solvers);
+  load.solvers = SplitSolverLabels(args.solvers);
   ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
   if (plan.sweep) throw std::invalid_argument(args.scenario + ": bench clearance takes one scenario, not a sweep");
   Scenario& s = plan.runs.front();
@@ -131,9 +122,10 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     for (const auto& o : fixed_results.solvers) {
       for (const auto& p : o.solution.points) configurations.push_back(p.q);
     }
+    const std::string load_average = LoadAverage();
     const QueryTimings t = TimeQueries(*spec.model, *base.geometry, ten, configurations);
     std::printf("query speed, %zu configurations against %zu obstacles (%s):\n", configurations.size(), ten.size(),
-                t.load.c_str());
+                load_average.c_str());
     for (const auto& row : t.rows) {
       std::printf("  %-44s median %9.2f us   p99 %9.2f us\n", row.name.c_str(), row.median_us, row.p99_us);
       speed[row.name] = {{"median_us", row.median_us}, {"p99_us", row.p99_us}};

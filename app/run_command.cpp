@@ -28,16 +28,6 @@ constexpr const char* kDriftMeasuredAt =
     "the first point of every cycle: drift_per_cycle_rad[k-1] = ||q(k * points_per_cycle) - q(0)||_2, k = 1..cycles "
     "(the last at the closing point)";
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (item.empty()) throw std::invalid_argument("--solvers: empty solver name in '" + list + "'");
-    out.push_back(item);
-  }
-  if (!list.empty() && out.empty()) throw std::invalid_argument("--solvers: no solver named");
-  return out;
-}
 
 std::string Describe(const Scenario& s, const planner::CartesianPath& p) {
   char buf[256];
@@ -189,7 +179,7 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
 int RunScenario(const RunArgs& args) {
   LoadOptions load;
   load.set = args.set;
-  load.solvers = SplitList(args.solvers);
+  load.solvers = SplitSolverLabels(args.solvers);
   const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
   StagedDirectory staged(out, args.force);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <functional>
 #include <random>
 
@@ -38,12 +37,6 @@ QueryTiming Time(const std::string& name, int n, const std::function<void(int)>&
   return q;
 }
 
-std::string LoadAverage() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return "load average " + one + " " + five + " " + fifteen;
-}
 
 fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
   fcl::Transform3d T = fcl::Transform3d::Identity();
@@ -57,7 +50,6 @@ fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
 QueryTimings TimeQueries(const RobotModel& model, const RobotGeometry& geometry, const std::vector<Obstacle>& obstacles,
                          const std::vector<Eigen::VectorXd>& configurations, int max_mesh_configurations) {
   QueryTimings out;
-  out.load = LoadAverage();
   const int n = static_cast<int>(configurations.size());
   std::vector<Eigen::Isometry3d> frames;
   out.rows.push_back(Time("floor: FK of every joint frame", n, [&](int i) {

@@ -21,10 +21,9 @@ struct QueryTiming {
   double collision_share{0.0};
 };
 
-/** The timings of TimeQueries, with the machine's load average while they ran. */
+/** The timings of TimeQueries. */
 struct QueryTimings {
   std::vector<QueryTiming> rows;
-  std::string load;
 };
 
 /**
