@@ -368,7 +368,7 @@ TEST(ScenarioRun, EveryRegisteredSolverNameRoundTripsIntoMetrics) {
   ScopedTempDir tmp("scenario_run");
   const std::string robot = "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n";
   std::string solvers = "solvers:\n";
-  for (const char* name : {"kdl", "srs", "srs_exact", "srs_fallback", "srs_exact_fallback", "tracik",
+  for (const std::string name : {"kdl", "srs", "srs_exact", "srs_fallback", "srs_exact_fallback", "tracik",
                                   "tracik_distance", "tracik_manip1", "tracik_manip2"}) {
     solvers += "  " + name + ": " +
                (name.rfind("tracik", 0) == 0 ? "{workers: 1, max_work: 300, timeout_ms: 600000}" : "{}") + "\n";
