@@ -90,7 +90,9 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     for (auto& t : tallies) {
       for (const auto& o : r.solvers) {
         if (o.label != t.label) continue;
-        t.free += o.clearance->collision_points == 0 ? 1 : 0;
+        // Free: every point solved, none colliding, and the move from the start free too.
+        const bool start_free = !o.start_motion || o.start_motion->status == MotionStatus::kFree;
+        t.free += o.clearance->collision_points == 0 && start_free && o.metrics.failures == 0 ? 1 : 0;
         t.sum_min += o.clearance->min_clearance_m;
         t.sum_elbow += o.clearance->min_elbow_clearance_m;
       }

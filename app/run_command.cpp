@@ -105,10 +105,19 @@ void PrintClearanceTable(const planner::RunResults& results) {
       note = "point " + std::to_string(c.first_collision->point) + (c.first_collision->between ? " (between points)" : "") +
              ": " + c.first_collision->link + " / " + c.first_collision->obstacle;
     }
+    if (o.start_motion && o.start_motion->status == MotionStatus::kCollision) {
+      const auto [link, other] = CollidingPair(results, o.start_motion->at);
+      note += (note.empty() ? "" : "; ") + std::string("the move from the start collides: ") + link + " / " + other;
+    }
+    if (o.metrics.failures > 0) {
+      note += (note.empty() ? "" : "; ") + std::to_string(o.metrics.failures) + " unsolved point(s) kept the last joints";
+    }
     if (o.q0_search) {
       char buf[160];
       const auto& q = *o.q0_search;
-      if (q.improved) {
+      if (q.improved && !std::isfinite(q.baseline_min_clearance_m)) {
+        std::snprintf(buf, sizeof buf, "q0: auto, swivel %.1f deg (q0 = 0 gives no free path)", q.swivel_rad * 180 / M_PI);
+      } else if (q.improved) {
         std::snprintf(buf, sizeof buf, "q0: auto, swivel %.1f deg, +%.1f mm over q0 = 0", q.swivel_rad * 180 / M_PI,
                       1e3 * (q.min_clearance_m - q.baseline_min_clearance_m));
       } else {

@@ -61,6 +61,15 @@ std::string DriftCsv(const std::vector<SolverOutcome>& outcomes) {
   return out;
 }
 
+std::pair<std::string, std::string> CollidingPair(const planner::RunResults& results, const ClearanceResult& at) {
+  if (at.obstacle_collision && at.closest_link >= 0 && at.closest_obstacle >= 0) {
+    return {results.geometry->link(at.closest_link).name,
+            results.world->obstacles()[static_cast<std::size_t>(at.closest_obstacle)].name};
+  }
+  if (at.self_collision) return {results.geometry->link(at.self.link_a).name, results.geometry->link(at.self.link_b).name};
+  return {"", ""};
+}
+
 nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results) {
   const planner::PathMetrics& m = outcome.metrics;
   nlohmann::json j;
@@ -106,15 +115,34 @@ nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::Ru
     }
     j["min_clearance_between_points_m"] = finite(c.min_clearance_between_m);
     j["motion_checks"] = c.motion_checks;
+    // Points the solver did not solve keep the last solved joints: their clearance is measured, but the
+    // path is not the task's.
+    j["unsolved_points"] = m.failures;
+  }
+  if (outcome.start_motion) {
+    const MotionCheckResult& s = *outcome.start_motion;
+    nlohmann::json start = {{"collision", s.status == MotionStatus::kCollision},
+                            {"min_clearance_m", std::isfinite(s.min_clearance_m) ? nlohmann::json(s.min_clearance_m)
+                                                                                 : nlohmann::json(nullptr)},
+                            {"checks", s.checks}};
+    if (s.status == MotionStatus::kCollision) {
+      const auto [link, other] = CollidingPair(results, s.at);
+      start["link"] = link;
+      start["obstacle"] = other;
+      start["self"] = !s.at.obstacle_collision;
+    }
+    j["start_motion"] = start;
   }
   if (outcome.q0_search) {
+    // -inf: no free path with that q0 (a point unsolved, a self collision, a start move through an obstacle).
+    auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     const planner::Q0SearchResult& q = *outcome.q0_search;
     j["q0_search"] = {{"q0", std::vector<double>(q.q0.data(), q.q0.data() + q.q0.size())},
                       {"improved", q.improved},
                       {"swivel_rad", std::isfinite(q.swivel_rad) ? nlohmann::json(q.swivel_rad) : nlohmann::json(nullptr)},
-                      {"min_clearance_m", q.min_clearance_m},
-                      {"baseline_min_clearance_m", q.baseline_min_clearance_m},
-                      {"gain_m", q.min_clearance_m - q.baseline_min_clearance_m},
+                      {"min_clearance_m", finite_or_null(q.min_clearance_m)},
+                      {"baseline_min_clearance_m", finite_or_null(q.baseline_min_clearance_m)},
+                      {"gain_m", finite_or_null(q.min_clearance_m - q.baseline_min_clearance_m)},
                       {"evaluations", q.evaluations}};
   }
   return j;

@@ -5,6 +5,7 @@
 
 #include "ik/srs_solver.h"
 #include "planner/path_runner.h"
+#include "scene/motion_check.h"
 #include "scene/trajectory_clearance.h"
 
 namespace srsplan::planner {
@@ -36,12 +37,24 @@ class Evaluator {
       if (!p.solved() || !model_.WithinLimits(p.q, 1e-9)) return kNoPath;
       qs_.push_back(p.q);
     }
-    return CheckTrajectory(world_, qs_, options_, *workspace_).min_clearance_m;
+    // A q0 whose arm hits itself, or whose first point can only be reached through an obstacle, is no
+    // answer: the score is the obstacle clearance of a path that is otherwise free.
+    if (qs_.empty()) return kNoPath;
+    const TrajectoryClearance t = CheckTrajectory(world_, qs_, options_, *workspace_);
+    for (const auto& p : t.points) {
+      if (p.self_collision) return kNoPath;
+    }
+    MotionCheckOptions motion;
+    motion.include_end = false;
+    CheckMotion(world_, theta_init_, qs_.front(), motion, *workspace_, &start_);
+    if (start_.status != MotionStatus::kFree) return kNoPath;
+    return t.min_clearance_m;
   }
 
   int evaluations{0};
 
  private:
+  MotionCheckResult start_;
   const SolverConfig& config_;
   const RobotModel& model_;
   const CartesianPath& path_;

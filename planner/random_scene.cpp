@@ -36,6 +36,18 @@ std::vector<Obstacle> DrawRandomObstacles(const RobotModel& model, const RobotGe
   region.max().array() += options.region_margin_m;
   region.min().z() = std::max(region.min().z(), options.z_min_m);
 
+  // The last body's capsule rides with the tool (its pose is the target's, whatever the IK does): it is kept
+  // clear along the whole path, so no random obstacle makes the task itself impossible.
+  const int n = model.num_joints();
+  const int last = geometry.LinkOfBody(n);
+  const Eigen::Isometry3d X_TL = frames[static_cast<std::size_t>(n)].inverse() * frames[static_cast<std::size_t>(n - 1)];
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> wrist;
+  if (last >= 0) {
+    const Capsule& cap = geometry.link(last).capsule;
+    for (const auto& X : path.X_BT) wrist.emplace_back(X * X_TL * cap.a_m, X * X_TL * cap.b_m);
+  }
+  const double wrist_radius = last >= 0 ? geometry.link(last).capsule.radius_m : 0.0;
+
   // A world holding nothing: each draw is checked against the start configuration in a world of its own.
   CollisionWorldOptions world_options;
   world_options.self_collision.enabled = false;
@@ -62,6 +74,9 @@ std::vector<Obstacle> DrawRandomObstacles(const RobotModel& model, const RobotGe
         const Eigen::Vector3d a = path.X_BT[i].translation();
         const Eigen::Vector3d b = path.X_BT[std::min(i + 1, path.X_BT.size() - 1)].translation();
         clear = DistanceToCapsule(o, a, b, options.keep_out_m) > 0.0;
+      }
+      for (std::size_t i = 0; clear && i < wrist.size(); ++i) {
+        clear = DistanceToCapsule(o, wrist[i].first, wrist[i].second, wrist_radius + options.keep_out_m) > 0.0;
       }
       if (!clear) continue;
       const CollisionWorld world(model, geometry, {o}, world_options);

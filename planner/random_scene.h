@@ -22,8 +22,9 @@ struct RandomSceneOptions {
   double box_edge_min_m{0.05}, box_edge_max_m{0.30};
   double cylinder_radius_min_m{0.03}, cylinder_radius_max_m{0.12};
   double cylinder_length_min_m{0.20}, cylinder_length_max_m{1.00};
-  /** A placement is redrawn while it comes within this of the start configuration (any link) or of the
-   *  tool point along the path: the task itself stays possible, so the scene tests the arm's choice
+  /** A placement is redrawn while it comes within this of the start configuration (any link), of the
+   *  tool point along the path, or of the last link's capsule along the path (its pose is the
+   *  target's, whatever the IK): the task itself stays possible, so the scene tests the arm's choice
    *  of configuration, not the task (m). */
   double keep_out_m{0.05};
   /** Draws per obstacle before giving up on a placement. */

@@ -84,6 +84,9 @@ struct SolverOutcome {
   PathMetrics metrics;
   /** With a scene: the clearance along the path (every point, the motion between points). */
   std::optional<TrajectoryClearance> clearance;
+  /** With a scene: the move from the start configuration (initial_joints) to the first path point, checked
+   *  like the motion between points (a q0 far from the start can swing the arm before the path begins). */
+  std::optional<MotionCheckResult> start_motion;
   /** With `q0: auto`: what the search chose. */
   std::optional<Q0SearchResult> q0_search;
 };

@@ -83,6 +83,13 @@ class ClearanceStep final : public RunStep {
       qs.clear();
       for (const auto& p : o.solution.points) qs.push_back(p.q);
       o.clearance = CheckTrajectory(*results->world, qs, spec.scene->check, *ws);
+      if (!qs.empty()) {
+        MotionCheckOptions motion = spec.scene->check.motion;
+        motion.include_end = false;  // the first point is CheckTrajectory's
+        MotionCheckResult start;
+        CheckMotion(*results->world, spec.initial_joints, qs.front(), motion, *ws, &start);
+        o.start_motion = std::move(start);
+      }
       if (progress) progress("clearance", o.label, 1, 1);
     }
   }

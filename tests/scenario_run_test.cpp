@@ -274,12 +274,26 @@ TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "wall";
   const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
-                                           "' --set outputs.plots=false --set task.cycles=3 --solvers srs,srs_auto,kdl");
+                                           "' --set outputs.plots=false --set task.cycles=3 --solvers srs,srs_auto,kdl,tracik"
+                                           " --set 'solvers.tracik={timeout_ms: 600000, max_work: 300, workers: 1}'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   const auto m = Metrics(out);
   const auto& srs = m.at("solvers").at("srs");
   const auto& automatic = m.at("solvers").at("srs_auto");
+  // KDL's and TRAC-IK's arms reach the wall too (the upper arm, once per cycle), and drift.
+  for (const char* name : {"kdl", "tracik"}) {
+    SCOPED_TRACE(name);
+    const auto& other = m.at("solvers").at(name);
+    EXPECT_EQ(other.at("unsolved_points").get<int>(), 0);
+    EXPECT_GT(other.at("collision_points").get<int>(), 0);
+    EXPECT_LT(other.at("min_clearance_m").get<double>(), 0.0);
+    EXPECT_GT(other.at("final_drift_rad").get<double>(), 1e-3);
+  }
+  // Every solver's first point is reached from the start without touching the wall.
+  for (const auto& [name, solver] : m.at("solvers").items()) {
+    EXPECT_FALSE(solver.at("start_motion").at("collision").get<bool>()) << name;
+  }
   EXPECT_LT(srs.at("min_clearance_m").get<double>(), 0.0) << "q0 = 0 keeps the elbow above the tool, into the wall";
   EXPECT_GT(automatic.at("min_clearance_m").get<double>(), 0.0);
   EXPECT_EQ(automatic.at("collision_points").get<int>(), 0);
