@@ -64,6 +64,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   planner::MakeSolveStep()->Run(spec, &fixed_results, {});
 
   std::vector<Tally> tallies;
+  int short_placements = 0;  // obstacles that found no free place (RandomSceneOptions::max_draws)
   for (const auto& entry : spec.solvers) tallies.push_back({entry.label});
   std::mt19937_64 rng(args.seed);
   const std::vector<Obstacle> own = spec.scene->obstacles;
@@ -73,6 +74,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     std::vector<Obstacle> random = planner::DrawRandomObstacles(*spec.model, *base.geometry, base.path, spec.initial_joints,
                                                                 args.obstacles_per_scene, rng);
     scene_spec.scene->obstacles = own;
+    short_placements += args.obstacles_per_scene - static_cast<int>(random.size());
     scene_spec.scene->obstacles.insert(scene_spec.scene->obstacles.end(), random.begin(), random.end());
     // This scene's world; `q0: auto` searches in it, the solvers with a fixed q0 reuse their paths.
     planner::RunResults r;
@@ -102,6 +104,10 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
 
   std::printf("scenario %s (%s): %d random scenes of %d obstacle(s) around the task, seed %llu\n", s.name.c_str(),
               s.file.c_str(), args.scenes, args.obstacles_per_scene, args.seed);
+  if (short_placements > 0) {
+    std::printf("  (%d of %d random obstacles found no place clear of the task and were left out)\n", short_placements,
+                args.scenes * args.obstacles_per_scene);
+  }
   std::printf("  %-16s %20s %20s %26s\n", "solver", "collision_free_share", "mean_min_clear_mm", "mean_min_elbow_clear_mm");
   nlohmann::json solvers = nlohmann::json::array();
   for (const auto& t : tallies) {
@@ -123,6 +129,9 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     std::vector<Eigen::VectorXd> configurations;
     for (const auto& o : fixed_results.solvers) {
       for (const auto& p : o.solution.points) configurations.push_back(p.q);
+    }
+    if (configurations.empty()) {
+      throw std::invalid_argument("--query-speed: no solver with a fixed q0 gives configurations to time");
     }
     const std::string load_average = LoadAverage();
     const QueryTimings t = TimeQueries(*spec.model, *base.geometry, ten, configurations);
