@@ -8,6 +8,7 @@
 
 #include "app/bench_ik_command.h"
 #include "app/model_command.h"
+#include "app/report.h"
 #include "app/run_command.h"
 #include "app/scenario_loader.h"
 #include "ik/solver_registry.h"
@@ -82,6 +83,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   model_cmd->add_option("--json", model.json_path, "Write the report as JSON to this file (- for standard output)");
 
+  std::string report_dir;
+  CLI::App* report_cmd = app.add_subcommand("report", "Write report.html (summary, plots, 3D replay) from a results folder");
+  report_cmd->add_option("results_dir", report_dir, "Results folder of srsplan run (or of a sweep)")->required();
+
   CLI::App* reference_cmd = app.add_subcommand("reference", "Print the scenario file reference (every field, its default)");
 
   try {
@@ -94,6 +99,7 @@ int main(int argc, char** argv) {
     if (bench_ik_cmd->parsed()) return srsplan::app::RunBenchIk(bench_ik);
     if (run_cmd->parsed()) return srsplan::app::RunScenario(run);
     if (model_cmd->parsed()) return srsplan::app::RunModel(model);
+    if (report_cmd->parsed()) return srsplan::app::RunReport(report_dir);
     if (reference_cmd->parsed()) {
       std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
       return 0;

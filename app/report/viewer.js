@@ -1,0 +1,354 @@
+// srsplan report viewer: replays every solver's joint trajectory on the robot's visual meshes.
+// Reads the JSON block <script id="srsplan-data"> written by app/report.cpp (format 1): float32 and
+// uint32 arrays are base64 of little-endian values. Poses the meshes by forward kinematics of the
+// exported chain: T_i = T_{i-1} * X_PJ_i * Rot(axis_i, q_i), visual pose = T_body * X_BS.
+// Reports through attributes of the body element: data-srsplan-status = ready (with data-meshes,
+// data-frames, data-solvers, data-obstacles, data-frame) or "error: " and the message.
+(function () {
+  'use strict';
+
+  var body = document.body;
+  function fail(message) {
+    window.srsplanFailed = true;
+    body.setAttribute('data-srsplan-status', 'error: ' + message);
+    var readout = document.getElementById('readout');
+    if (readout) readout.textContent = 'Replay unavailable: ' + message;
+  }
+  window.addEventListener('error', function (e) { fail(e.message || String(e)); });
+  window.addEventListener('unhandledrejection', function (e) { fail(String(e.reason)); });
+
+  function bytes(b64) {
+    var s = atob(b64), out = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; ++i) out[i] = s.charCodeAt(i);
+    return out;
+  }
+  function f32(b64) { return new Float32Array(bytes(b64).buffer); }
+  function u32(b64) { return new Uint32Array(bytes(b64).buffer); }
+  function matrixOf(pose) {  // [x, y, z, qx, qy, qz, qw]
+    var m = new THREE.Matrix4();
+    m.compose(new THREE.Vector3(pose[0], pose[1], pose[2]),
+              new THREE.Quaternion(pose[3], pose[4], pose[5], pose[6]), new THREE.Vector3(1, 1, 1));
+    return m;
+  }
+  function hashParams() {
+    var out = {};
+    location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+      var i = kv.indexOf('=');
+      if (i > 0) out[decodeURIComponent(kv.slice(0, i))] = decodeURIComponent(kv.slice(i + 1));
+    });
+    return out;
+  }
+
+  var kPalette = [0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e, 0x17becf, 0x8c564b, 0xe377c2];
+  var kLinkColours = [0x9a9a9a, 0xf07d00];   // base and flange grey, the moving links KUKA orange
+  var kNear = new THREE.Color(0xff2020), kContact = new THREE.Color(0x7a0000);
+
+  function main() {
+    if (window.srsplanFailed) return;
+    if (typeof THREE === 'undefined') throw new Error('three.js did not load');
+    var data = JSON.parse(document.getElementById('srsplan-data').textContent);
+    if (data.format !== 1) throw new Error('unknown data format ' + data.format);
+    var frames = data.frames, robot = data.robot, n = robot.chain.length;
+
+    var viewport = document.getElementById('viewport');
+    var renderer = new THREE.WebGLRenderer({ antialias: true });
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    renderer.setClearColor(0xf4f6f8);
+    viewport.appendChild(renderer.domElement);
+    var scene = new THREE.Scene();
+    var camera = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
+    camera.up.set(0, 0, 1);  // the robot's base frame is z-up
+    scene.add(new THREE.HemisphereLight(0xffffff, 0x606070, 0.75));
+    var sun = new THREE.DirectionalLight(0xffffff, 0.7);
+    sun.position.set(2, -3, 4);
+    scene.add(sun);
+    var grid = new THREE.GridHelper(2, 20, 0xb0b0b0, 0xd8d8d8);
+    grid.rotation.x = Math.PI / 2;
+    scene.add(grid);
+    scene.add(new THREE.AxesHelper(0.2));
+
+    // Geometries of the meshes, shared by every robot.
+    var geometries = robot.meshes.map(function (m) {
+      var g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(f32(m.positions_f32), 3));
+      g.setIndex(new THREE.BufferAttribute(u32(m.indices_u32), 1));
+      if (g.attributes.position.count !== m.vertices || g.index.count !== 3 * m.triangles) {
+        throw new Error('mesh ' + m.file + ': buffer sizes do not match its counts');
+      }
+      g.computeVertexNormals();
+      return g;
+    });
+    function visualGeometry(v) {
+      var d = v.dimensions_m;
+      if (v.type === 'mesh') return geometries[v.mesh];
+      if (v.type === 'box') return new THREE.BoxBufferGeometry(d[0], d[1], d[2]);
+      if (v.type === 'sphere') return new THREE.SphereBufferGeometry(d[0], 24, 16);
+      var c = new THREE.CylinderBufferGeometry(d[0], d[0], d[1], 32);  // URDF cylinders lie along z
+      c.rotateX(Math.PI / 2);
+      return c;
+    }
+    var visualOffsets = robot.visuals.map(function (v) { return matrixOf(v.X_BS); });
+    var jointOffsets = robot.chain.map(function (j) { return matrixOf(j.X_PJ); });
+    var jointAxes = robot.chain.map(function (j) { return new THREE.Vector3(j.axis[0], j.axis[1], j.axis[2]); });
+
+    var meshCount = 0;
+    function makeRobot(solver, index) {
+      var group = new THREE.Group();
+      var parts = robot.visuals.map(function (v) {
+        var base = new THREE.Color(kLinkColours[v.body === 0 || v.body >= n ? 0 : 1]);
+        var material = new THREE.MeshStandardMaterial({ color: base, metalness: 0.1, roughness: 0.6 });
+        var mesh = new THREE.Mesh(visualGeometry(v), material);
+        mesh.matrixAutoUpdate = false;
+        group.add(mesh);
+        ++meshCount;
+        var link = solver.clearance_links ? solver.clearance_links.indexOf(v.link) : -1;
+        return { mesh: mesh, base: base, body: v.body, clearanceIndex: link };
+      });
+      scene.add(group);
+      var colour = kPalette[index % kPalette.length];
+      var trail = new THREE.BufferGeometry();
+      var elbow = f32(solver.elbow_f32);
+      trail.setAttribute('position', new THREE.BufferAttribute(elbow, 3));
+      var trailLine = new THREE.Line(trail, new THREE.LineBasicMaterial({ color: colour, transparent: true, depthTest: false }));
+      trailLine.userData.frame = true;
+      scene.add(trailLine);
+      var marker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.015, 16, 12),
+                                  new THREE.MeshBasicMaterial({ color: colour, depthTest: false }));
+      marker.renderOrder = 2;
+      trailLine.renderOrder = 1;
+      scene.add(marker);
+      return {
+        solver: solver, group: group, parts: parts, trail: trailLine, marker: marker, elbow: elbow,
+        q: f32(solver.q_f32), status: f32(solver.status_f32), colour: colour,
+        links: solver.clearance_links || [],
+        clearance: solver.link_clearance_f32 ? f32(solver.link_clearance_f32) : null,
+        minClearance: solver.min_clearance_f32 ? f32(solver.min_clearance_f32) : null,
+        collision: solver.collision_f32 ? f32(solver.collision_f32) : null
+      };
+    }
+    var robots = data.solvers.map(makeRobot);
+    robots.forEach(function (r) {
+      if (r.q.length !== frames * n) throw new Error(r.solver.label + ': ' + r.q.length + ' joint values, expected ' + frames * n);
+    });
+
+    // The tool path (the targets) and a marker at the current target.
+    var toolPath = f32(data.tool_path_f32);
+    var pathGeometry = new THREE.BufferGeometry();
+    pathGeometry.setAttribute('position', new THREE.BufferAttribute(toolPath, 3));
+    var pathLine = new THREE.Line(pathGeometry, new THREE.LineBasicMaterial({ color: 0x404040 }));
+    pathLine.userData.frame = true;
+    scene.add(pathLine);
+    var toolMarker = new THREE.Mesh(new THREE.SphereBufferGeometry(0.008, 12, 8),
+                                    new THREE.MeshBasicMaterial({ color: 0x202020 }));
+    scene.add(toolMarker);
+
+    // Obstacles, in the base frame.
+    var obstacleCount = 0, notes = [];
+    var obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x5b7fa6, transparent: true, opacity: 0.55,
+                                                            roughness: 0.8, side: THREE.DoubleSide });
+    var planeMaterial = new THREE.MeshStandardMaterial({ color: 0x8090a0, transparent: true, opacity: 0.25,
+                                                         side: THREE.DoubleSide, depthWrite: false });
+    ((data.scene && data.scene.obstacles) || []).forEach(function (o) {
+      var object;
+      var r = o.radius_m, len = o.length_m;
+      if (o.shape === 'box') {
+        object = new THREE.Mesh(new THREE.BoxBufferGeometry(o.size_m[0], o.size_m[1], o.size_m[2]), obstacleMaterial);
+      } else if (o.shape === 'sphere') {
+        object = new THREE.Mesh(new THREE.SphereBufferGeometry(r, 32, 20), obstacleMaterial);
+      } else if (o.shape === 'cylinder' || o.shape === 'capsule') {
+        object = new THREE.Group();
+        var cyl = new THREE.CylinderBufferGeometry(r, r, len, 40);
+        cyl.rotateX(Math.PI / 2);
+        object.add(new THREE.Mesh(cyl, obstacleMaterial));
+        if (o.shape === 'capsule') {
+          [-0.5 * len, 0.5 * len].forEach(function (z) {
+            var cap = new THREE.Mesh(new THREE.SphereBufferGeometry(r, 32, 16), obstacleMaterial);
+            cap.position.z = z;
+            object.add(cap);
+          });
+        }
+      } else if (o.shape === 'plane') {
+        object = new THREE.Mesh(new THREE.PlaneBufferGeometry(2, 2), planeMaterial);  // solid below its z = 0
+      } else if (o.shape === 'mesh' && o.mesh) {
+        var g = new THREE.BufferGeometry();
+        g.setAttribute('position', new THREE.BufferAttribute(f32(o.mesh.positions_f32), 3));
+        g.setIndex(new THREE.BufferAttribute(u32(o.mesh.indices_u32), 1));
+        g.computeVertexNormals();
+        object = new THREE.Mesh(g, obstacleMaterial);
+      } else {
+        notes.push('obstacle ' + o.name + ' (' + o.shape + ') not drawn' + (o.mesh_error ? ': ' + o.mesh_error : ''));
+        return;
+      }
+      object.position.set(o.position_m[0], o.position_m[1], o.position_m[2]);
+      var q = o.quaternion_wxyz;
+      object.quaternion.set(q[1], q[2], q[3], q[0]);
+      object.userData.frame = o.shape !== 'plane';
+      scene.add(object);
+      ++obstacleCount;
+    });
+
+    // Forward kinematics of frame f for one robot.
+    var T = [], rot = new THREE.Matrix4(), tmp = new THREE.Matrix4();
+    for (var b = 0; b <= n; ++b) T.push(new THREE.Matrix4());
+    var margin = data.colour_margin_m;
+    function pose(r, f) {
+      T[0].identity();
+      for (var i = 0; i < n; ++i) {
+        rot.makeRotationAxis(jointAxes[i], r.q[f * n + i]);
+        T[i + 1].multiplyMatrices(T[i], jointOffsets[i]).multiply(rot);
+      }
+      var L = r.links.length;
+      r.parts.forEach(function (p, k) {
+        tmp.multiplyMatrices(T[Math.min(p.body, n)], visualOffsets[k]);
+        p.mesh.matrix.copy(tmp);
+        p.mesh.matrixWorldNeedsUpdate = true;
+        var colour = p.base;
+        if (r.clearance && p.clearanceIndex >= 0) {
+          var d = r.clearance[f * L + p.clearanceIndex];
+          if (d <= 0) colour = kContact; else if (d < margin) colour = kNear;
+        }
+        p.mesh.material.color.copy(colour);
+      });
+      r.marker.position.set(r.elbow[3 * f], r.elbow[3 * f + 1], r.elbow[3 * f + 2]);
+    }
+
+    // Controls.
+    var params = hashParams();
+    var solverSelect = document.getElementById('solver'), compareSelect = document.getElementById('compare');
+    robots.forEach(function (r, i) {
+      [solverSelect, compareSelect].forEach(function (s) {
+        var opt = document.createElement('option');
+        opt.value = r.solver.label;
+        opt.textContent = r.solver.label + (r.solver.solver_name !== r.solver.label ? ' (' + r.solver.solver_name + ')' : '');
+        opt.style.color = '#' + ('000000' + r.colour.toString(16)).slice(-6);
+        s.appendChild(opt);
+      });
+    });
+    function byLabel(label) {
+      for (var i = 0; i < robots.length; ++i) if (robots[i].solver.label === label) return robots[i];
+      return null;
+    }
+    if (params.solver && !byLabel(params.solver)) throw new Error('#solver=' + params.solver + ': no such solver');
+    solverSelect.value = params.solver || robots[robots.length > 1 && byLabel('srs') ? robots.indexOf(byLabel('srs')) : 0].solver.label;
+    compareSelect.value = params.compare && byLabel(params.compare) ? params.compare : '';
+    var marginInput = document.getElementById('margin');
+    marginInput.value = Math.round(margin * 1000);
+    marginInput.addEventListener('input', function () {
+      var v = parseFloat(marginInput.value);
+      if (isFinite(v) && v >= 0) { margin = v / 1000; show(); }
+    });
+    var slider = document.getElementById('slider');
+    slider.max = frames - 1;
+    var frame = 0, playing = true, speed = 1, kFramesPerSecond = 30;
+    if (params.frame !== undefined) {
+      frame = Math.max(0, Math.min(frames - 1, parseInt(params.frame, 10) || 0));
+      playing = false;
+    }
+    var playButton = document.getElementById('play');
+    function setPlaying(p) { playing = p; playButton.textContent = p ? 'Pause' : 'Play'; }
+    setPlaying(playing);
+    playButton.addEventListener('click', function () {
+      if (!playing && frame >= frames - 1) frame = 0;
+      setPlaying(!playing);
+    });
+    slider.addEventListener('input', function () { frame = parseInt(slider.value, 10); setPlaying(false); show(); });
+    document.getElementById('speed').addEventListener('change', function (e) { speed = parseFloat(e.target.value); });
+    solverSelect.addEventListener('change', show);
+    compareSelect.addEventListener('change', show);
+
+    var readout = document.getElementById('readout');
+    function show() {
+      var main = byLabel(solverSelect.value), other = byLabel(compareSelect.value);
+      if (other === main) other = null;
+      robots.forEach(function (r) {
+        var visible = r === main || r === other;
+        r.group.visible = visible;
+        r.marker.visible = visible;
+        r.trail.material.opacity = visible ? 1 : 0.25;
+        r.parts.forEach(function (p) {
+          if (p.mesh.material.transparent !== (r === other)) {
+            p.mesh.material.transparent = r === other;
+            p.mesh.material.needsUpdate = true;
+          }
+          p.mesh.material.opacity = r === other ? 0.35 : 1;
+        });
+        if (visible) pose(r, frame);
+      });
+      toolMarker.position.set(toolPath[3 * frame], toolPath[3 * frame + 1], toolPath[3 * frame + 2]);
+      slider.value = frame;
+      var cycle = data.points_per_cycle > 0 ? Math.floor(frame / data.points_per_cycle) : 0;
+      document.getElementById('frame-label').textContent = 'frame ' + frame + ' / ' + (frames - 1) +
+          (data.closed ? ', cycle ' + cycle : '');
+      var lines = [main, other].filter(Boolean).map(function (r) {
+        var s = r.solver.label + ': ' + r.solver.status_names[r.status[frame]];
+        if (r.minClearance) {
+          s += ', clearance ' + (1000 * r.minClearance[frame]).toFixed(1) + ' mm' + (r.collision[frame] ? ' (collision)' : '');
+        }
+        return s;
+      });
+      readout.textContent = lines.concat(notes).join(' | ');
+      body.setAttribute('data-frame', String(frame));
+    }
+
+    // The view: the robot, the lines and the obstacles but planes, framed from the front right, above.
+    var box = new THREE.Box3();
+    pose(robots[0], frame);
+    robots[0].group.updateMatrixWorld(true);
+    box.expandByObject(robots[0].group);
+    scene.children.forEach(function (c) {
+      if (c.userData.frame) box.expandByObject(c);
+    });
+    var centre = box.getCenter(new THREE.Vector3()), size = Math.max(0.3, box.getSize(new THREE.Vector3()).length());
+    var controls = new THREE.OrbitControls(camera, renderer.domElement);
+    function resetView() {
+      camera.position.set(centre.x + 0.75 * size, centre.y - 0.95 * size, centre.z + 0.45 * size);
+      controls.target.copy(centre);
+      controls.update();
+    }
+    document.getElementById('reset').addEventListener('click', resetView);
+    resetView();
+
+    function resize() {
+      var w = Math.max(320, viewport.clientWidth), h = Math.max(240, viewport.clientHeight);
+      renderer.setSize(w, h);
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+    }
+    window.addEventListener('resize', resize);
+    resize();
+
+    show();
+    renderer.render(scene, camera);
+    if (!window.srsplanFailed) {
+      body.setAttribute('data-meshes', String(meshCount));
+      body.setAttribute('data-frames', String(frames));
+      body.setAttribute('data-solvers', String(robots.length));
+      body.setAttribute('data-obstacles', String(obstacleCount));
+      body.setAttribute('data-srsplan-status', 'ready');
+    }
+
+    var last = null, carry = 0;
+    function tick(t) {
+      if (playing && last !== null) {
+        carry += (t - last) / 1000 * kFramesPerSecond * speed;
+        var step = Math.floor(carry);
+        if (step > 0) {
+          carry -= step;
+          frame += step;
+          if (frame >= frames - 1) { frame = frames - 1; setPlaying(false); }
+          show();
+        }
+      }
+      last = t;
+      renderer.render(scene, camera);
+      requestAnimationFrame(tick);
+    }
+    requestAnimationFrame(tick);
+  }
+
+  try {
+    main();
+  } catch (e) {
+    fail(e && e.message ? e.message : String(e));
+  }
+})();
