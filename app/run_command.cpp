@@ -12,6 +12,7 @@
 #include "app/atomic_file.h"
 #include "app/gnuplot_plots.h"
 #include "app/machine_info.h"
+#include "app/report.h"
 #include "app/run_results.h"
 #include "app/scenario_loader.h"
 #include "app/staged_directory.h"
@@ -157,11 +158,13 @@ int RunScenario(const RunArgs& args) {
   std::vector<planner::RunResults> results;
   nlohmann::json sweep_runs = nlohmann::json::array();
   std::vector<fs::path> plot_dirs;
+  std::vector<fs::path> run_dirs;
   for (const Scenario& s : plan.runs) {
     results.push_back(Solve(s, show_progress));
     const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
     nlohmann::json metrics = WriteRun(s, results.back(), dir, machine);
     if (s.plots) plot_dirs.push_back(dir);
+    run_dirs.push_back(dir);
     if (plan.sweep) {
       sweep_runs.push_back({{"dir", s.run_name},
                             {"scenario", s.name},
@@ -185,6 +188,14 @@ int RunScenario(const RunArgs& args) {
       const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
       warnings.push_back(p.message + (p.ran ? where : ""));
       if (!p.ran) break;  // not installed: one warning is enough
+    }
+  }
+  // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
+  for (const auto& dir : run_dirs) {
+    try {
+      WriteReport(dir);
+    } catch (const std::exception& e) {
+      warnings.push_back(std::string("no report.html: ") + e.what());
     }
   }
   staged.Commit();

@@ -20,7 +20,7 @@ struct RunArgs {
 
 /**
  * `srsplan run`: loads the scenario, solves its path with every chosen solver, writes the results
- * folder (trajectory_<label>.csv, drift.csv, metrics.json, plots) atomically and prints the summary
+ * folder (trajectory_<label>.csv, drift.csv, metrics.json, plots, report.html) atomically and prints the summary
  * table. Throws ScenarioError / std::runtime_error on bad input; nothing is left behind then.
  * Returns the exit code.
  */

@@ -187,16 +187,33 @@
       ++obstacleCount;
     });
 
-    // Forward kinematics of frame f for one robot.
+    // Forward kinematics of frame f for one robot: T[i] = pose of body i in the base frame.
     var T = [], rot = new THREE.Matrix4(), tmp = new THREE.Matrix4();
     for (var b = 0; b <= n; ++b) T.push(new THREE.Matrix4());
     var margin = data.colour_margin_m;
-    function pose(r, f) {
+    function forwardKinematics(r, f) {
       T[0].identity();
       for (var i = 0; i < n; ++i) {
         rot.makeRotationAxis(jointAxes[i], r.q[f * n + i]);
         T[i + 1].multiplyMatrices(T[i], jointOffsets[i]).multiply(rot);
       }
+    }
+    // Check of this FK against the run's: the elbow point of trajectory_<label>.csv is the origin of
+    // joint 4's frame (planner/path_metrics.h), i.e. of body 4 here. Largest gap over every frame (m).
+    var fkError = 0, origin = new THREE.Vector3();
+    if (n >= 4) {
+      robots.forEach(function (r) {
+        for (var f = 0; f < frames; ++f) {
+          forwardKinematics(r, f);
+          origin.setFromMatrixPosition(T[4]);
+          var gap = Math.hypot(origin.x - r.elbow[3 * f], origin.y - r.elbow[3 * f + 1],
+                               origin.z - r.elbow[3 * f + 2]);
+          if (isFinite(gap)) fkError = Math.max(fkError, gap);
+        }
+      });
+    }
+    function pose(r, f) {
+      forwardKinematics(r, f);
       var L = r.links.length;
       r.parts.forEach(function (p, k) {
         tmp.multiplyMatrices(T[Math.min(p.body, n)], visualOffsets[k]);
@@ -324,6 +341,7 @@
       body.setAttribute('data-frames', String(frames));
       body.setAttribute('data-solvers', String(robots.length));
       body.setAttribute('data-obstacles', String(obstacleCount));
+      body.setAttribute('data-fk-error-m', fkError.toExponential(3));
       body.setAttribute('data-srsplan-status', 'ready');
     }
 

@@ -1,0 +1,328 @@
+// The report writer's C++ side: base64 against RFC 4648's vectors and hand-encoded floats, the page's
+// data block decoded back to the numbers of the results files (read here with our own parser), the
+// meshes against their OBJ files, scene files optional, and every error path naming its file.
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "app/base64.h"
+#include "app/report.h"
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using srsplan::app::Base64Decode;
+using srsplan::app::Base64Encode;
+using srsplan::app::Float32Base64;
+using srsplan::app::ReportError;
+using srsplan::app::WriteReport;
+using srsplan::testing::ReadText;
+using srsplan::testing::RunSrsplan;
+using srsplan::testing::ScopedTempDir;
+using srsplan::testing::WriteText;
+
+std::string Encode(const std::string& s) { return Base64Encode(s.data(), s.size()); }
+std::string Decode(const std::string& s) {
+  const auto bytes = Base64Decode(s);
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// RFC 4648, section 10.
+TEST(Base64, Rfc4648TestVectors) {
+  const std::vector<std::pair<std::string, std::string>> vectors = {
+      {"", ""},         {"f", "Zg=="},        {"fo", "Zm8="},       {"foo", "Zm9v"},
+      {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+  for (const auto& [plain, coded] : vectors) {
+    EXPECT_EQ(Encode(plain), coded) << plain;
+    EXPECT_EQ(Decode(coded), plain) << coded;
+  }
+}
+
+TEST(Base64, RoundTripOfEveryByteValue) {
+  std::string all;
+  for (int i = 0; i < 256; ++i) all += static_cast<char>(i);
+  for (std::size_t len = 0; len <= all.size(); len += 37) EXPECT_EQ(Decode(Encode(all.substr(0, len))), all.substr(0, len));
+  EXPECT_EQ(Decode(Encode(all)), all);
+}
+
+TEST(Base64, RejectsBadText) {
+  EXPECT_THROW(Base64Decode("Zm9"), std::invalid_argument);
+  EXPECT_THROW(Base64Decode("Zm9v!A=="), std::invalid_argument);
+}
+
+// IEEE 754 single: 1.0f = 0x3F800000, -2.0f = 0xC0000000, little-endian bytes 00 00 80 3F, 00 00 00 C0,
+// base64 by hand.
+TEST(Base64, Float32LittleEndianByHand) {
+  EXPECT_EQ(Float32Base64({1.0}), "AACAPw==");
+  EXPECT_EQ(Float32Base64({-2.0}), "AAAAwA==");
+  EXPECT_EQ(Float32Base64({1.0, -2.0}), "AACAPwAAAMA=");
+}
+
+std::vector<float> DecodeFloats(const std::string& b64) {
+  const auto bytes = Base64Decode(b64);
+  EXPECT_EQ(bytes.size() % 4, 0u);
+  std::vector<float> out(bytes.size() / 4);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::uint32_t u = std::uint32_t{bytes[4 * i]} | std::uint32_t{bytes[4 * i + 1]} << 8 |
+                            std::uint32_t{bytes[4 * i + 2]} << 16 | std::uint32_t{bytes[4 * i + 3]} << 24;
+    std::memcpy(&out[i], &u, 4);
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> DecodeU32(const std::string& b64) {
+  const auto bytes = Base64Decode(b64);
+  std::vector<std::uint32_t> out(bytes.size() / 4);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i] = std::uint32_t{bytes[4 * i]} | std::uint32_t{bytes[4 * i + 1]} << 8 |
+             std::uint32_t{bytes[4 * i + 2]} << 16 | std::uint32_t{bytes[4 * i + 3]} << 24;
+  }
+  return out;
+}
+
+// The JSON of <script type="application/json" id="srsplan-data">, with the \/ escapes JSON allows.
+nlohmann::json DataBlock(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"srsplan-data\">";
+  const auto begin = html.find(open);
+  EXPECT_NE(begin, std::string::npos);
+  const auto end = html.find("</script>", begin);
+  return nlohmann::json::parse(html.substr(begin + open.size(), end - begin - open.size()));
+}
+
+/** A CSV read here: header and numeric columns by name. */
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<double> Column(const std::string& name) const {
+    const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    EXPECT_LT(c, header.size()) << name;
+    std::vector<double> out;
+    for (const auto& r : rows) out.push_back(std::stod(r.at(c)));
+    return out;
+  }
+};
+
+Table ReadTable(const fs::path& file) {
+  Table t;
+  std::stringstream ss(ReadText(file));
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ls(l);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  std::getline(ss, line);
+  t.header = split(line);
+  while (std::getline(ss, line)) {
+    if (!line.empty()) t.rows.push_back(split(line));
+  }
+  return t;
+}
+
+// One small run shared by the tests below: 1 cycle of 20 points of the paper's circle, srs and kdl.
+class ReportOfRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScopedTempDir("report");
+    const auto r = RunSrsplan(dir_->path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/circle.yaml' --out '" +
+                                                (dir_->path() / "run").string() +
+                                                "' --solvers srs,kdl --set task.cycles=1 --set task.points_per_cycle=20"
+                                                " --set outputs.plots=false");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path Run() { return dir_->path() / "run"; }
+  static fs::path Copy(const std::string& name) {
+    const fs::path to = dir_->path() / name;
+    fs::remove_all(to);
+    fs::copy(Run(), to);
+    fs::remove(to / "report.html");
+    return to;
+  }
+  static ScopedTempDir* dir_;
+};
+ScopedTempDir* ReportOfRun::dir_ = nullptr;
+
+TEST_F(ReportOfRun, RunWritesTheReport) { EXPECT_TRUE(fs::exists(Run() / "report.html")); }
+
+TEST_F(ReportOfRun, DataBlockDecodesToTheNumbersOfTheResultsFiles) {
+  const fs::path dir = Copy("data");
+  const auto summary = WriteReport(dir);
+  const nlohmann::json data = DataBlock(ReadText(dir / "report.html"));
+  EXPECT_EQ(data.at("format").get<int>(), 1);
+  EXPECT_EQ(data.at("frames").get<int>(), 21);  // 20 points + the closing point
+  EXPECT_EQ(summary.frames, 21);
+  ASSERT_EQ(data.at("solvers").size(), 2u);
+  for (const auto& s : data.at("solvers")) {
+    const std::string label = s.at("label").get<std::string>();
+    SCOPED_TRACE(label);
+    const Table t = ReadTable(dir / ("trajectory_" + label + ".csv"));
+    ASSERT_EQ(t.rows.size(), 21u);
+    const std::vector<float> q = DecodeFloats(s.at("q_f32").get<std::string>());
+    ASSERT_EQ(q.size(), 21u * 7u);
+    for (int j = 0; j < 7; ++j) {
+      const std::vector<double> col = t.Column("q" + std::to_string(j + 1));
+      for (std::size_t i = 0; i < col.size(); ++i) EXPECT_EQ(q[i * 7 + j], static_cast<float>(col[i])) << i << " " << j;
+    }
+    const std::vector<float> elbow = DecodeFloats(s.at("elbow_f32").get<std::string>());
+    const std::vector<double> ex = t.Column("elbow_x_m"), ez = t.Column("elbow_z_m");
+    ASSERT_EQ(elbow.size(), 21u * 3u);
+    for (std::size_t i = 0; i < ex.size(); ++i) {
+      EXPECT_EQ(elbow[3 * i], static_cast<float>(ex[i]));
+      EXPECT_EQ(elbow[3 * i + 2], static_cast<float>(ez[i]));
+    }
+    EXPECT_FALSE(s.contains("link_clearance_f32")) << "no clearance files without a scene";
+  }
+  const Table t = ReadTable(dir / "trajectory_srs.csv");
+  const std::vector<float> tool = DecodeFloats(data.at("tool_path_f32").get<std::string>());
+  const std::vector<double> ty = t.Column("y_m");
+  for (std::size_t i = 0; i < ty.size(); ++i) EXPECT_EQ(tool[3 * i + 1], static_cast<float>(ty[i]));
+  EXPECT_TRUE(data.at("scene").is_null());
+  EXPECT_EQ(summary.obstacles, 0);
+}
+
+// The iiwa URDF, read here: 7 joints with z offsets and no rotations (meshes/iiwa14/urdf/iiwa14.urdf),
+// 9 visuals, each an OBJ whose 'f' lines are triangles.
+TEST_F(ReportOfRun, RobotBlockMatchesTheUrdfAndItsMeshFiles) {
+  const fs::path dir = Copy("robot");
+  const auto summary = WriteReport(dir);
+  const nlohmann::json robot = DataBlock(ReadText(dir / "report.html")).at("robot");
+  const double z[] = {0.1575, 0.2025, 0.2045, 0.2155, 0.1845, 0.2155, 0.081};
+  ASSERT_EQ(robot.at("chain").size(), 7u);
+  for (std::size_t i = 0; i < 7; ++i) {
+    const auto& p = robot["chain"][i]["X_PJ"];
+    EXPECT_NEAR(p[0].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(p[2].get<double>(), z[i], 1e-12);
+    EXPECT_NEAR(p[6].get<double>(), 1.0, 1e-12);  // qw: no rotation
+  }
+  const std::string urdf = ReadText(SRSPLAN_SOURCE_DIR "/meshes/iiwa14/urdf/iiwa14.urdf");
+  std::size_t visuals = 0;
+  for (auto pos = urdf.find("<visual>"); pos != std::string::npos; pos = urdf.find("<visual>", pos + 1)) ++visuals;
+  EXPECT_EQ(robot.at("visuals").size(), visuals);
+  EXPECT_EQ(summary.link_visuals, static_cast<int>(visuals));
+  EXPECT_EQ(summary.robot_meshes, 2 * static_cast<int>(visuals));
+  for (const auto& m : robot.at("meshes")) {
+    const std::string file = m.at("file").get<std::string>();
+    SCOPED_TRACE(file);
+    std::stringstream obj(ReadText(fs::path(SRSPLAN_SOURCE_DIR "/meshes/iiwa14/meshes/visual") / file));
+    std::size_t faces = 0;
+    for (std::string line; std::getline(obj, line);) faces += line.rfind("f ", 0) == 0;
+    EXPECT_EQ(m.at("triangles").get<std::size_t>(), faces);
+    const auto positions = DecodeFloats(m.at("positions_f32").get<std::string>());
+    const auto indices = DecodeU32(m.at("indices_u32").get<std::string>());
+    EXPECT_EQ(positions.size(), 3 * m.at("vertices").get<std::size_t>());
+    EXPECT_EQ(indices.size(), 3 * faces);
+    EXPECT_LT(*std::max_element(indices.begin(), indices.end()), m.at("vertices").get<std::uint32_t>());
+  }
+}
+
+// A scene section and clearance files (written here in the lead's results format) reach the page.
+TEST_F(ReportOfRun, SceneAndClearanceFilesAreUsedWhenPresent) {
+  const fs::path dir = Copy("scene");
+  nlohmann::json m = nlohmann::json::parse(ReadText(dir / "metrics.json"));
+  m["scene"] = {{"clearance_margin_m", 0.02},
+                {"obstacles",
+                 {{{"name", "wall"}, {"shape", "box"}, {"position_m", {-0.2, 0.07, 0.8}},
+                   {"quaternion_wxyz", {1, 0, 0, 0}}, {"size_m", {1.0, 0.02, 0.7}}},
+                  {{"name", "post"}, {"shape", "cylinder"}, {"position_m", {0.4, 0, 0.3}},
+                   {"quaternion_wxyz", {1, 0, 0, 0}}, {"radius_m", 0.05}, {"length_m", 0.6}}}}};
+  WriteText(dir / "metrics.json", m.dump(1));
+  for (const char* label : {"srs", "kdl"}) {
+    std::string csv = "index,min_clearance_m,elbow_clearance_m,closest_link,closest_obstacle,collision,d_a,d_b\n";
+    for (int i = 0; i < 21; ++i) {
+      csv += std::to_string(i) + "," + std::to_string(0.001 * i) + ",0.5,a,wall,0," + std::to_string(0.001 * i) + ",0.25\n";
+    }
+    WriteText(dir / (std::string("clearance_") + label + ".csv"), csv);
+  }
+  const auto summary = WriteReport(dir);
+  EXPECT_EQ(summary.obstacles, 2);
+  EXPECT_TRUE(summary.clearance);
+  const nlohmann::json data = DataBlock(ReadText(dir / "report.html"));
+  EXPECT_EQ(data.at("scene").at("obstacles").size(), 2u);
+  EXPECT_DOUBLE_EQ(data.at("colour_margin_m").get<double>(), 0.02);
+  const auto& s = data.at("solvers")[0];
+  EXPECT_EQ(s.at("clearance_links"), nlohmann::json({"a", "b"}));
+  const auto d = DecodeFloats(s.at("link_clearance_f32").get<std::string>());
+  ASSERT_EQ(d.size(), 42u);
+  EXPECT_EQ(d[2 * 7], 0.007f);
+  EXPECT_EQ(d[2 * 7 + 1], 0.25f);
+}
+
+TEST_F(ReportOfRun, PlotsAreInlinedAsSvg) {
+  const fs::path dir = Copy("plots");
+  const std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" height=\"10\"></svg>\n";
+  WriteText(dir / "elbow.svg", svg);
+  const auto summary = WriteReport(dir);
+  EXPECT_EQ(summary.plots, 1);
+  const std::string html = ReadText(dir / "report.html");
+  EXPECT_NE(html.find("data:image/svg+xml;base64," + Base64Encode(svg.data(), svg.size())), std::string::npos);
+}
+
+std::string ReportErrorOf(const fs::path& dir) {
+  try {
+    WriteReport(dir);
+  } catch (const ReportError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST_F(ReportOfRun, ErrorsNameTheFolderOrFileAndLeaveNoReport) {
+  const fs::path missing = dir_->path() / "no_such_folder";
+  EXPECT_EQ(ReportErrorOf(missing), missing.string() + ": no such results folder (srsplan run --out writes one)");
+  const fs::path empty = dir_->path() / "empty";
+  fs::create_directories(empty);
+  EXPECT_EQ(ReportErrorOf(empty),
+            (empty / "metrics.json").string() + ": not found: not the folder of one run (srsplan run writes it)");
+  EXPECT_FALSE(fs::exists(empty / "report.html"));
+
+  const fs::path no_traj = Copy("no_traj");
+  fs::remove(no_traj / "trajectory_kdl.csv");
+  EXPECT_EQ(ReportErrorOf(no_traj),
+            (no_traj / "trajectory_kdl.csv").string() + ": not found (metrics.json lists solver kdl)");
+  EXPECT_FALSE(fs::exists(no_traj / "report.html"));
+
+  const fs::path bad_json = Copy("bad_json");
+  WriteText(bad_json / "metrics.json", "{\"solvers\": ");
+  EXPECT_NE(ReportErrorOf(bad_json).find((bad_json / "metrics.json").string() + ": not valid JSON"), std::string::npos);
+
+  const fs::path no_robot = Copy("no_robot");
+  nlohmann::json m = nlohmann::json::parse(ReadText(no_robot / "metrics.json"));
+  m.erase("robot");
+  WriteText(no_robot / "metrics.json", m.dump());
+  EXPECT_EQ(ReportErrorOf(no_robot), (no_robot / "metrics.json").string() + ": robot: missing");
+
+  const fs::path short_csv = Copy("short_csv");
+  const std::string text = ReadText(short_csv / "trajectory_srs.csv");
+  WriteText(short_csv / "trajectory_srs.csv", text.substr(0, text.rfind('\n', text.size() - 2) + 1));
+  EXPECT_NE(ReportErrorOf(short_csv).find("trajectory_srs.csv: 20 rows, the first solver's file has 21"),
+            std::string::npos)
+      << ReportErrorOf(short_csv);
+}
+
+TEST_F(ReportOfRun, ReportCommand) {
+  const fs::path dir = Copy("cli");
+  const auto r = RunSrsplan(dir_->path(), "report '" + dir.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("report: " + (dir / "report.html").string() + " (2 solvers, 21 frames, 18 robot meshes"),
+            std::string::npos)
+      << r.out;
+  const auto bad = RunSrsplan(dir_->path(), "report '" + (dir_->path() / "nothing").string() + "'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err, "srsplan: error: " + (dir_->path() / "nothing").string() +
+                         ": no such results folder (srsplan run --out writes one)\n");
+}
+
+}  // namespace
