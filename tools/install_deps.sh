@@ -19,6 +19,9 @@ packages=(
   libgtest-dev libgmock-dev         # tests
   libbenchmark-dev                  # micro-benchmarks
   gnuplot-nox                       # plots
+  libjs-three                       # three.js, inlined into report.html (the 3D replay)
+  chromium                          # headless browser of the report's CTest (tests/report_browser_test.cpp)
+  libpng-dev                        # that test decodes chromium's screenshot
 )
 
 missing=()
