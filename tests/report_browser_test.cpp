@@ -1,13 +1,17 @@
 // report.html in a real browser: Debian's chromium, headless, loads a small run's report. The page
 // says through <body> attributes (--dump-dom) that it parsed its data and built the expected number of
 // meshes and frames without a JavaScript error, and that its own FK of the exported joint frames puts
-// the elbow where the run's FK did; a screenshot at a fixed frame (kept in the build folder, see
-// kShotDir) shows the robot. Counts are checked against the URDF and the CSV files, read here.
+// the elbow where the run's FK did; screenshots at fixed frames (kept in the build folder, see
+// kShotDir) show the robot, with red links where the run's clearance file says the arm is in the wall
+// and none where it is clear. Counts and frames come from the URDF and the CSV files, read here.
 // Not skipped: without chromium the test fails and says how to install it.
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,6 +19,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "test_support.h"
 
@@ -61,8 +66,9 @@ Browser RunChromium(const fs::path& work, const std::string& mode, const std::st
                         " --use-angle=swiftshader --no-first-run --disable-extensions --hide-scrollbars"
                         " --window-size=1280,900 --virtual-time-budget=15000 --user-data-dir='" +
                         profile.string() + "'";
-  if (::geteuid() == 0) command += " --no-sandbox";  // chromium refuses to run as root with its sandbox
-  command += " " + mode + " '" + url + "' > '" + out.string() + "' 2> '" + err.string() + "'";
+  // Without its sandbox: chromium refuses the sandbox as root and cannot set it up in containers that
+  // lack user namespaces; the page is our own file and the browser never goes online here.
+  command += " --no-sandbox " + mode + " '" + url + "' > '" + out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   Browser b;
   b.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -113,14 +119,42 @@ Image ReadPng(const fs::path& file) {
   return out;
 }
 
-// A small run (the paper's circle, 2 cycles of 50 points, srs and kdl, with plots), shared by the tests.
+/** Pixel counts of a screenshot. */
+struct Colours {
+  double variance{0};    ///< of the luminance
+  double orange{0};      ///< fraction: the moving links' KUKA orange (0xf07d00) under any lighting
+  double red{0};         ///< fraction: clearance colouring (0xff2020 near, 0x7a0000 in contact), shaded
+};
+
+Colours Measure(const Image& img) {
+  double sum = 0, sum2 = 0;
+  std::size_t orange = 0, red = 0;
+  const std::size_t pixels = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const int r = img.rgb[3 * i], g = img.rgb[3 * i + 1], b = img.rgb[3 * i + 2];
+    const double y = 0.299 * r + 0.587 * g + 0.114 * b;
+    sum += y;
+    sum2 += y * y;
+    if (r > 90 && r > 1.4 * g && g > 1.5 * b + 10) ++orange;  // green about half of red, blue near 0
+    if (r > 70 && g < 0.3 * r && b < 0.3 * r) ++red;          // green and blue both small
+  }
+  Colours c;
+  const double n = static_cast<double>(pixels);
+  c.variance = sum2 / n - (sum / n) * (sum / n);
+  c.orange = static_cast<double>(orange) / n;
+  c.red = static_cast<double>(red) / n;
+  return c;
+}
+
+// A small run with a scene: the paper's circle beside a wall (scenarios/circle_near_wall.yaml), one
+// cycle of 40 points, the SRS IK with q0 = 0 (hits the wall) and with q0: auto (turns the elbow away).
 class ReportInBrowser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new ScopedTempDir("report_browser");
-    const auto r = RunSrsplan(dir_->path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/circle.yaml' --out '" +
+    const auto r = RunSrsplan(dir_->path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/circle_near_wall.yaml' --out '" +
                                                 Results().string() +
-                                                "' --solvers srs,kdl --set task.cycles=2 --set task.points_per_cycle=50");
+                                                "' --solvers srs,srs_auto --set task.cycles=1 --set task.points_per_cycle=40");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static void TearDownTestSuite() {
@@ -137,6 +171,39 @@ class ReportInBrowser : public ::testing::Test {
   static std::string Url(const fs::path& file, const std::string& hash = "") {
     return "file://" + fs::absolute(file).string() + hash;
   }
+  // Column `name` of clearance_<label>.csv, read here.
+  static std::vector<double> ClearanceColumn(const std::string& label, const std::string& name) {
+    std::stringstream ss(ReadText(Results() / ("clearance_" + label + ".csv")));
+    std::string line;
+    std::getline(ss, line);
+    std::vector<std::string> header;
+    std::stringstream hs(line);
+    for (std::string c; std::getline(hs, c, ',');) header.push_back(c);
+    const auto col = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    std::vector<double> out;
+    while (std::getline(ss, line)) {
+      std::stringstream ls(line);
+      std::string cell;
+      for (std::size_t k = 0; k <= col; ++k) std::getline(ls, cell, ',');
+      out.push_back(std::stod(cell));
+    }
+    return out;
+  }
+  static Colours Screenshot(const std::string& name, const std::string& hash) {
+    fs::create_directories(kShotDir);
+    const fs::path shot = kShotDir / name;
+    fs::remove(shot);
+    const Browser b = RunChromium(dir_->path(), "--screenshot='" + shot.string() + "'", Url(Results() / "report.html", hash));
+    EXPECT_EQ(b.exit_code, 0) << b.err;
+    EXPECT_TRUE(fs::exists(shot)) << b.err;
+    const Image img = ReadPng(shot);
+    EXPECT_EQ(img.width, 1280);
+    EXPECT_EQ(img.height, 900);
+    const Colours c = Measure(img);
+    std::printf("screenshot %s (%s): luminance variance %.1f, orange %.2f %%, red %.2f %%\n", shot.c_str(),
+                hash.c_str(), c.variance, 100 * c.orange, 100 * c.red);
+    return c;
+  }
   static ScopedTempDir* dir_;
 };
 ScopedTempDir* ReportInBrowser::dir_ = nullptr;
@@ -152,43 +219,37 @@ TEST_F(ReportInBrowser, PageIsReadyWithTheExpectedMeshesAndFrames) {
   EXPECT_EQ(visuals, 9u);
   EXPECT_EQ(body.at("data-meshes"), std::to_string(2 * visuals));
   const std::size_t rows = Count(ReadText(Results() / "trajectory_srs.csv"), "\n") - 1;
-  EXPECT_EQ(rows, 101u);
+  EXPECT_EQ(rows, 41u);
   EXPECT_EQ(body.at("data-frames"), std::to_string(rows));
   EXPECT_EQ(body.at("data-solvers"), "2");
-  EXPECT_EQ(body.at("data-obstacles"), "0");
+  EXPECT_EQ(body.at("data-obstacles"), "1");  // the scenario's wall
   EXPECT_EQ(body.at("data-frame"), "30");
   // The page's FK (three.js matrices, float32 joints) against the run's elbow points (C++ FK, doubles).
   EXPECT_LT(std::stod(body.at("data-fk-error-m")), 1e-5);
 }
 
-TEST_F(ReportInBrowser, ScreenshotAtAFixedFrameShowsTheRobot) {
-  fs::create_directories(kShotDir);
-  const fs::path shot = kShotDir / "report.png";
-  fs::remove(shot);
-  const Browser b = RunChromium(dir_->path(), "--screenshot='" + shot.string() + "'",
-                                Url(Results() / "report.html", "#frame=30&solver=srs&compare=kdl"));
-  ASSERT_EQ(b.exit_code, 0) << b.err;
-  ASSERT_TRUE(fs::exists(shot)) << b.err;
-  const Image img = ReadPng(shot);
-  ASSERT_EQ(img.width, 1280);
-  ASSERT_EQ(img.height, 900);
-  double sum = 0, sum2 = 0;
-  std::size_t orange = 0;
-  const std::size_t pixels = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    const int r = img.rgb[3 * i], g = img.rgb[3 * i + 1], bl = img.rgb[3 * i + 2];
-    const double y = 0.299 * r + 0.587 * g + 0.114 * bl;
-    sum += y;
-    sum2 += y * y;
-    // The moving links' KUKA orange (0xf07d00) under any lighting: red well above green above blue.
-    if (r > 90 && r > 1.4 * g && g > 1.5 * bl + 10) ++orange;
-  }
-  const double mean = sum / static_cast<double>(pixels);
-  const double variance = sum2 / static_cast<double>(pixels) - mean * mean;
-  std::printf("screenshot %s: luminance mean %.1f, variance %.1f, orange pixels %.2f %%\n", shot.c_str(), mean,
-              variance, 100.0 * static_cast<double>(orange) / static_cast<double>(pixels));
-  EXPECT_GT(variance, 100.0) << "a blank page has variance 0";
-  EXPECT_GT(static_cast<double>(orange), 0.005 * static_cast<double>(pixels)) << "the robot is not drawn";
+// At the frame where the run's clearance file has srs deepest in the wall, the robot is drawn and
+// links are red; where srs_auto is clear of the colouring margin everywhere, it is drawn without red.
+TEST_F(ReportInBrowser, ScreenshotsAtFixedFramesShowTheRobotAndTheClearanceColouring) {
+  const std::vector<double> srs = ClearanceColumn("srs", "min_clearance_m");
+  const auto deepest = static_cast<int>(std::min_element(srs.begin(), srs.end()) - srs.begin());
+  ASSERT_LT(srs[static_cast<std::size_t>(deepest)], 0.0) << "the scenario's wall no longer reaches the arm";
+  const Colours hit = Screenshot("report.png", "#frame=" + std::to_string(deepest) + "&solver=srs&compare=srs_auto");
+  EXPECT_GT(hit.variance, 100.0) << "a blank page has variance 0";
+  EXPECT_GT(hit.orange + hit.red, 0.01) << "the robot is not drawn";
+  EXPECT_GT(hit.orange, 0.001) << "links clear of the wall should keep their colour";
+  EXPECT_GT(hit.red, 0.002) << "no link coloured by clearance";
+
+  // The page's colouring margin: the scene's margin_m, or the report's default when that is 0.
+  const nlohmann::json m = nlohmann::json::parse(ReadText(Results() / "metrics.json"));
+  const double scene_margin = m.at("scene").at("clearance_margin_m").get<double>();
+  const double margin = scene_margin > 0 ? scene_margin : 0.03;
+  const std::vector<double> aut = ClearanceColumn("srs_auto", "min_clearance_m");
+  const auto clearest = static_cast<int>(std::max_element(aut.begin(), aut.end()) - aut.begin());
+  ASSERT_GT(aut[static_cast<std::size_t>(clearest)], margin);
+  const Colours clear = Screenshot("report_clear.png", "#frame=" + std::to_string(clearest) + "&solver=srs_auto");
+  EXPECT_GT(clear.orange, 0.005) << "the robot is not drawn";
+  EXPECT_LT(clear.red, 0.0002) << "a link is red although srs_auto is clear of the margin at this frame";
 }
 
 // The status is worth checking only if a broken page says so: a wrong data format, a bad hash.

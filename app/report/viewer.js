@@ -39,7 +39,8 @@
     return out;
   }
 
-  var kPalette = [0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e, 0x17becf, 0x8c564b, 0xe377c2];
+  // Solver colours: no red or orange, which mean clearance and the robot's paint.
+  var kPalette = [0x1f77b4, 0x2ca02c, 0x9467bd, 0x17becf, 0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22];
   var kLinkColours = [0x9a9a9a, 0xf07d00];   // base and flange grey, the moving links KUKA orange
   var kNear = new THREE.Color(0xff2020), kContact = new THREE.Color(0x7a0000);
 
@@ -144,7 +145,7 @@
 
     // Obstacles, in the base frame.
     var obstacleCount = 0, notes = [];
-    var obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x5b7fa6, transparent: true, opacity: 0.55,
+    var obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x7f9cc0, transparent: true, opacity: 0.5,
                                                             roughness: 0.8, side: THREE.DoubleSide });
     var planeMaterial = new THREE.MeshStandardMaterial({ color: 0x8090a0, transparent: true, opacity: 0.25,
                                                          side: THREE.DoubleSide, depthWrite: false });
