@@ -326,3 +326,24 @@ TEST_F(ReportOfRun, ReportCommand) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReportRunFolders, ARunFolderOrTheRunsOfASweep) {
+  ScopedTempDir tmp("report_sweep");
+  WriteText(tmp / "metrics.json", "{}");
+  EXPECT_EQ(srsplan::app::ReportRunFolders(tmp.path()), std::vector<fs::path>{tmp.path()});
+  fs::remove(tmp / "metrics.json");
+  WriteText(tmp / "sweep.json", R"({"runs": [{"dir": "circle_tol_1e-03"}, {"dir": "square_tol_1e-03"}]})");
+  EXPECT_EQ(srsplan::app::ReportRunFolders(tmp.path()),
+            (std::vector<fs::path>{tmp / "circle_tol_1e-03", tmp / "square_tol_1e-03"}));
+  WriteText(tmp / "sweep.json", R"({"runs": [{"folder": "x"}]})");
+  try {
+    srsplan::app::ReportRunFolders(tmp.path());
+    ADD_FAILURE() << "no error";
+  } catch (const ReportError& e) {
+    EXPECT_EQ(std::string(e.what()), (tmp / "sweep.json").string() + ": runs[0].dir: missing");
+  }
+}
+
+}  // namespace
