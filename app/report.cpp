@@ -422,7 +422,23 @@ std::vector<fs::path> ReportRunFolders(const fs::path& results_dir) {
   return out;
 }
 
+namespace {
+
+ReportSummary BuildAndWriteReport(const fs::path& results_dir);
+
+}  // namespace
+
 ReportSummary WriteReport(const fs::path& results_dir) {
+  try {
+    return BuildAndWriteReport(results_dir);
+  } catch (const json::exception& e) {  // a field of the wrong type in metrics.json
+    throw ReportError((results_dir / kMetricsFile).string() + ": unexpected content: " + e.what());
+  }
+}
+
+namespace {
+
+ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
   std::error_code ec;
   if (!fs::is_directory(results_dir, ec)) {
     throw ReportError(results_dir.string() + ": no such results folder (srsplan run --out writes one)");
@@ -553,6 +569,8 @@ ReportSummary WriteReport(const fs::path& results_dir) {
   WriteFileAtomically(summary.file.string(), html);
   return summary;
 }
+
+}  // namespace
 
 int RunReport(const std::string& results_dir) {
   for (const fs::path& dir : ReportRunFolders(results_dir)) {

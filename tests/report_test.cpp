@@ -347,3 +347,17 @@ TEST(ReportRunFolders, ARunFolderOrTheRunsOfASweep) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(ReportOfRun, AFieldOfTheWrongTypeNamesMetricsJson) {
+  const fs::path dir = Copy("wrong_type");
+  nlohmann::json m = nlohmann::json::parse(ReadText(dir / "metrics.json"));
+  m["solver_names"]["srs"] = 3;
+  WriteText(dir / "metrics.json", m.dump());
+  const std::string what = ReportErrorOf(dir);
+  EXPECT_EQ(what.rfind((dir / "metrics.json").string() + ": unexpected content: ", 0), 0u) << what;
+  EXPECT_FALSE(fs::exists(dir / "report.html"));
+}
+
+}  // namespace
