@@ -555,9 +555,10 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
           "<label>margin (mm) <input id=\"margin\" type=\"number\" min=\"0\" step=\"1\"></label>"
           "<button id=\"reset\" type=\"button\">Reset view</button>"
           "</div>\n<div id=\"viewport\"></div>\n<div id=\"readout\"></div>\n"
-          "<p class=\"dim\">Drag to orbit, wheel to zoom, right-drag to pan. Grey line: the tool path; coloured "
-          "lines: each solver's elbow trail; a link turns red within the margin of an obstacle (dark red in "
-          "contact). URL hash <code>#frame=K&amp;solver=LABEL&amp;compare=LABEL</code> opens a fixed frame.</p>"
+          "<p class=\"dim\">Drag to orbit, wheel to zoom, right-drag to pan; space plays or pauses, arrow keys "
+          "step. Grey line: the tool path; coloured lines: each solver's elbow trail; a link turns red within the "
+          "margin of an obstacle (dark red in contact). URL hash "
+          "<code>#frame=K&amp;solver=LABEL&amp;compare=LABEL</code> opens a fixed frame.</p>"
           "</section>\n<section><h2>Summary</h2>\n";
   body += RunFacts(metrics) + SummaryTable(metrics, labels);
   body += "</section>\n<section><h2>Plots</h2>\n";

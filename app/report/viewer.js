@@ -233,11 +233,12 @@
     // Controls.
     var params = hashParams();
     var solverSelect = document.getElementById('solver'), compareSelect = document.getElementById('compare');
-    robots.forEach(function (r, i) {
+    robots.forEach(function (r) {
       [solverSelect, compareSelect].forEach(function (s) {
         var opt = document.createElement('option');
         opt.value = r.solver.label;
-        opt.textContent = r.solver.label + (r.solver.solver_name !== r.solver.label ? ' (' + r.solver.solver_name + ')' : '');
+        var name = r.solver.solver_name;
+        opt.textContent = r.solver.label + (name !== r.solver.label ? ' (' + name + ')' : '');
         opt.style.color = '#' + ('000000' + r.colour.toString(16)).slice(-6);
         s.appendChild(opt);
       });
@@ -247,7 +248,7 @@
       return null;
     }
     if (params.solver && !byLabel(params.solver)) throw new Error('#solver=' + params.solver + ': no such solver');
-    solverSelect.value = params.solver || robots[robots.length > 1 && byLabel('srs') ? robots.indexOf(byLabel('srs')) : 0].solver.label;
+    solverSelect.value = params.solver || (byLabel('srs') || robots[0]).solver.label;  // the paper's IK first
     compareSelect.value = params.compare && byLabel(params.compare) ? params.compare : '';
     var marginInput = document.getElementById('margin');
     marginInput.value = Math.round(margin * 1000);
@@ -271,15 +272,27 @@
     });
     slider.addEventListener('input', function () { frame = parseInt(slider.value, 10); setPlaying(false); show(); });
     document.getElementById('speed').addEventListener('change', function (e) { speed = parseFloat(e.target.value); });
+    // Space: play / pause; arrow keys: one frame back or on (not while typing in a field).
+    document.addEventListener('keydown', function (e) {
+      var t = e.target.tagName;
+      if (t === 'INPUT' || t === 'SELECT' || t === 'TEXTAREA') return;
+      if (e.key === ' ') { playButton.click(); e.preventDefault(); }
+      if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+        frame = Math.max(0, Math.min(frames - 1, frame + (e.key === 'ArrowLeft' ? -1 : 1)));
+        setPlaying(false);
+        show();
+        e.preventDefault();
+      }
+    });
     solverSelect.addEventListener('change', show);
     compareSelect.addEventListener('change', show);
 
     var readout = document.getElementById('readout');
     function show() {
-      var main = byLabel(solverSelect.value), other = byLabel(compareSelect.value);
-      if (other === main) other = null;
+      var shown = byLabel(solverSelect.value), other = byLabel(compareSelect.value);
+      if (other === shown) other = null;
       robots.forEach(function (r) {
-        var visible = r === main || r === other;
+        var visible = r === shown || r === other;
         r.group.visible = visible;
         r.marker.visible = visible;
         r.trail.material.opacity = visible ? 1 : 0.25;
@@ -297,7 +310,7 @@
       var cycle = data.points_per_cycle > 0 ? Math.floor(frame / data.points_per_cycle) : 0;
       document.getElementById('frame-label').textContent = 'frame ' + frame + ' / ' + (frames - 1) +
           (data.closed ? ', cycle ' + cycle : '');
-      var lines = [main, other].filter(Boolean).map(function (r) {
+      var lines = [shown, other].filter(Boolean).map(function (r) {
         var s = r.solver.label + ': ' + r.solver.status_names[r.status[frame]];
         if (r.minClearance) {
           s += ', clearance ' + (1000 * r.minClearance[frame]).toFixed(1) + ' mm' + (r.collision[frame] ? ' (collision)' : '');
