@@ -6,13 +6,14 @@ namespace srsplan {
 
 RobotModel::RobotModel(std::string name, std::string base_link, std::string tip_link,
                        std::vector<Joint> joints, Eigen::Isometry3d X_NT, std::vector<Shape> shapes,
-                       std::string urdf_xml, std::string source_name)
+                       std::string urdf_xml, std::string source_name, std::vector<BodyInertia> inertias)
     : name_(std::move(name)),
       base_link_(std::move(base_link)),
       tip_link_(std::move(tip_link)),
       joints_(std::move(joints)),
       X_NT_(X_NT),
       shapes_(std::move(shapes)),
+      inertias_(std::move(inertias)),
       urdf_xml_(std::move(urdf_xml)),
       source_name_(std::move(source_name)) {
   const int n = num_joints();

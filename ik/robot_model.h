@@ -76,6 +76,16 @@ struct Shape {
   Eigen::Vector3d dimensions_m{Eigen::Vector3d::Zero()};
 };
 
+/** Mass properties of one body of the chain (every link rigidly attached to it folded in), in the
+ *  body frame (the frame of the joint that moves it; the base frame for body 0). */
+struct BodyInertia {
+  double mass_kg{0.0};
+  /** Centre of mass in the body frame (m). */
+  Eigen::Vector3d p_BC{Eigen::Vector3d::Zero()};
+  /** Rotational inertia about the centre of mass, in the body frame's axes (kg m^2). */
+  Eigen::Matrix3d I_C{Eigen::Matrix3d::Zero()};
+};
+
 /** Options for loading a robot model from a URDF. */
 struct RobotModelOptions {
   /** Base link of the chain; empty = the URDF's root link. */
@@ -105,7 +115,7 @@ class RobotModel {
   /** Builds a chain directly (used for constructed test models and by loaders). */
   RobotModel(std::string name, std::string base_link, std::string tip_link, std::vector<Joint> joints,
              Eigen::Isometry3d X_NT, std::vector<Shape> shapes = {}, std::string urdf_xml = {},
-             std::string source_name = {});
+             std::string source_name = {}, std::vector<BodyInertia> inertias = {});
 
   const std::string& name() const { return name_; }
   const std::string& base_link() const { return base_link_; }
@@ -121,6 +131,10 @@ class RobotModel {
   /** Pose of the tip link in the last joint's frame. */
   const Eigen::Isometry3d& X_NT() const { return X_NT_; }
   const std::vector<Shape>& shapes() const { return shapes_; }
+  /** Mass properties of bodies 0..n (the URDF's <inertial> elements, links on fixed joints folded in
+   *  with the parallel-axis theorem; a body whose links give none has mass 0). Empty for constructed
+   *  models built without them. */
+  const std::vector<BodyInertia>& inertias() const { return inertias_; }
 
   const Eigen::VectorXd& lower_limits() const { return lower_; }
   const Eigen::VectorXd& upper_limits() const { return upper_; }
@@ -136,6 +150,7 @@ class RobotModel {
   std::vector<Joint> joints_;
   Eigen::Isometry3d X_NT_;
   std::vector<Shape> shapes_;
+  std::vector<BodyInertia> inertias_;
   std::string urdf_xml_;
   std::string source_name_;
   Eigen::VectorXd lower_;

@@ -34,6 +34,29 @@ std::string JoinNames(const std::vector<std::string>& names) {
   return out;
 }
 
+// Mass properties of the links of one body, summed about the body frame's origin.
+struct InertiaSum {
+  double mass{0.0};
+  Eigen::Vector3d first_moment{Eigen::Vector3d::Zero()};
+  Eigen::Matrix3d I_origin{Eigen::Matrix3d::Zero()};
+
+  // A link of mass m with its centre at p and inertia I_c about it (body axes); parallel-axis theorem.
+  void Add(double m, const Eigen::Vector3d& p, const Eigen::Matrix3d& I_c) {
+    mass += m;
+    first_moment += m * p;
+    I_origin += I_c + m * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+  }
+  BodyInertia ToBodyInertia() const {
+    BodyInertia out;
+    out.mass_kg = mass;
+    if (mass <= 0.0) return out;
+    out.p_BC = first_moment / mass;
+    const Eigen::Vector3d& c = out.p_BC;
+    out.I_C = I_origin - mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    return out;
+  }
+};
+
 class UrdfChainBuilder {
  public:
   UrdfChainBuilder(const urdf::ModelInterface& urdf, const std::string& source, const std::string& dir,
@@ -104,10 +127,14 @@ class UrdfChainBuilder {
 
     // Shapes of every link rigidly attached to a body of the chain.
     std::vector<Shape> shapes;
-    CollectShapes(base_link, 0, Eigen::Isometry3d::Identity(), &shapes);
+    std::vector<InertiaSum> sums(joints.size() + 1);
+    CollectShapes(base_link, 0, Eigen::Isometry3d::Identity(), &shapes, &sums);
+    std::vector<BodyInertia> inertias;
+    for (const InertiaSum& sum : sums) inertias.push_back(sum.ToBodyInertia());
 
     const std::string name = urdf_.getName();
-    return RobotModel(name, base, tip, std::move(joints), X_acc, std::move(shapes), xml, source_);
+    return RobotModel(name, base, tip, std::move(joints), X_acc, std::move(shapes), xml, source_,
+                      std::move(inertias));
   }
 
  private:
@@ -163,15 +190,23 @@ class UrdfChainBuilder {
   // Walks the tree from `link` (on body `body`, at pose X_BL in the body frame): fixed joints stay
   // on the body, chain joints start the next body, other movable joints are not part of the chain.
   void CollectShapes(const urdf::LinkConstSharedPtr& link, int body, const Eigen::Isometry3d& X_BL,
-                     std::vector<Shape>* shapes) {
+                     std::vector<Shape>* shapes, std::vector<InertiaSum>* sums) {
     AddLinkShapes(*link, body, X_BL, shapes);
+    if (link->inertial) {
+      const auto& in = *link->inertial;
+      const Eigen::Isometry3d X_BI = X_BL * ToIsometry(in.origin);
+      Eigen::Matrix3d I_I;
+      I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      (*sums)[static_cast<std::size_t>(body)].Add(in.mass, X_BI.translation(),
+                                                   X_BI.linear() * I_I * X_BI.linear().transpose());
+    }
     for (const auto& child_joint : link->child_joints) {
       auto child = urdf_.getLink(child_joint->child_link_name);
       const Eigen::Isometry3d X_LC = ToIsometry(child_joint->parent_to_joint_origin_transform);
       if (child_joint->type == urdf::Joint::FIXED) {
-        CollectShapes(child, body, X_BL * X_LC, shapes);
+        CollectShapes(child, body, X_BL * X_LC, shapes, sums);
       } else if (on_chain_.count(child_joint->name)) {
-        CollectShapes(child, body + 1, Eigen::Isometry3d::Identity(), shapes);
+        CollectShapes(child, body + 1, Eigen::Isometry3d::Identity(), shapes, sums);
       }
     }
   }

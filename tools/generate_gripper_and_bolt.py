@@ -59,9 +59,10 @@ GRIPPER_MASS = 0.925           # kg, datasheet
 FINGER_MASS = 0.050            # kg each, our assumption (finger and pad)
 PALM_MASS = GRIPPER_MASS - 2 * FINGER_MASS
 PALM_SIZE = (0.140, 0.060, 0.100)      # x, y, z (m), ours; palm from z = 0 to 0.100
-FINGER_SIZE = (0.012, 0.022, 0.060)    # finger body, z from PALM_SIZE[2] to + 0.060
 PAD_SIZE = (0.004, 0.022, 0.008)       # pad on the finger's inner face (x thickness, y width, z height)
-TCP_Z = 0.150                          # pad centre above the flange (m)
+TCP_Z = 0.150                          # pad centre beyond the flange (m)
+# Finger body from the palm to the pad's far edge (the finger ends flush with its pad).
+FINGER_SIZE = (0.012, 0.022, TCP_Z + PAD_SIZE[2] / 2 - PALM_SIZE[2])
 
 # ---------------------------------------------------------------------------------------------------
 # ISO 4017 M6 x 20 bolt and the fixture plate
@@ -71,7 +72,7 @@ HEAD_K = 0.004                 # head height (m)
 SHANK_D = 0.006                # nominal diameter (m)
 SHANK_L = 0.020                # length under the head (m)
 STEEL_DENSITY = 7850.0         # kg/m^3
-BOLT_START_HEIGHT = 0.005      # bearing face above the plate at q = 0 (m)
+BOLT_START_HEIGHT = 0.008      # bearing face above the plate at q = 0 (m)
 CARRIER_MASS = 0.001           # kg, the prismatic link between plate and bolt (a tiny sphere collider)
 CARRIER_RADIUS = 0.001         # m
 PLATE_SIZE = (0.080, 0.080, 0.010)

@@ -27,17 +27,17 @@
   </joint>
   <link name="finger_left">
     <inertial>
-      <origin xyz="-0.00965957447 0 0.130851064" rpy="0 0 0"/>
+      <origin xyz="-0.00962352941 0 0.128082353" rpy="0 0 0"/>
       <mass value="0.05"/>
-      <inertia ixx="1.70166667e-05" ixy="0" ixz="0" iyy="1.60666667e-05" iyz="0" izz="3.08333333e-06"/>
+      <inertia ixx="1.41666667e-05" ixy="0" ixz="0" iyy="1.32166667e-05" iyz="0" izz="3.08333333e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="../meshes/finger.stl"/></geometry>
     </visual>
     <collision>
-      <origin xyz="-0.01 0 0.13" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.022 0.06"/></geometry>
+      <origin xyz="-0.01 0 0.127" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.022 0.054"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.002 0 0.15" rpy="0 0 0"/>
@@ -54,17 +54,17 @@
   </joint>
   <link name="finger_right">
     <inertial>
-      <origin xyz="-0.00965957447 0 0.130851064" rpy="0 0 0"/>
+      <origin xyz="-0.00962352941 0 0.128082353" rpy="0 0 0"/>
       <mass value="0.05"/>
-      <inertia ixx="1.70166667e-05" ixy="0" ixz="0" iyy="1.60666667e-05" iyz="0" izz="3.08333333e-06"/>
+      <inertia ixx="1.41666667e-05" ixy="0" ixz="0" iyy="1.32166667e-05" iyz="0" izz="3.08333333e-06"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><mesh filename="../meshes/finger.stl"/></geometry>
     </visual>
     <collision>
-      <origin xyz="-0.01 0 0.13" rpy="0 0 0"/>
-      <geometry><box size="0.012 0.022 0.06"/></geometry>
+      <origin xyz="-0.01 0 0.127" rpy="0 0 0"/>
+      <geometry><box size="0.012 0.022 0.054"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.002 0 0.15" rpy="0 0 0"/>

@@ -33,9 +33,9 @@
   <joint name="thread_slide" type="prismatic">
     <parent link="plate"/>
     <child link="bolt_carrier"/>
-    <origin xyz="0 0 0.005" rpy="0 0 0"/>
+    <origin xyz="0 0 0.008" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.005" upper="0.02" velocity="1" effort="1000"/>
+    <limit lower="-0.008" upper="0.02" velocity="1" effort="1000"/>
   </joint>
   <link name="bolt_carrier">
     <inertial>

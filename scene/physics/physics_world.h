@@ -1,0 +1,182 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ik/robot_model.h"
+#include "scene/obstacle.h"
+#include "scene/physics/part_model.h"
+#include "scene/robot_geometry.h"
+
+namespace srsplan::physics {
+
+/** Bullet's constraint solvers offered: sequential impulse (projected Gauss-Seidel) or the MLCP
+ *  formulation solved by Dantzig's pivoting method (which falls back to PGS when it fails). */
+enum class SolverKind { kSequentialImpulse, kMlcpDantzig };
+
+/** "sequential_impulse", "mlcp_dantzig". */
+const char* to_string(SolverKind kind);
+std::optional<SolverKind> ParseSolverKind(const std::string& name);
+
+/** Which of the scene's robot geometries becomes the arm's colliders (RobotGeometry's models). */
+enum class LinkCollider { kCapsule, kConvexHull };
+const char* to_string(LinkCollider kind);
+std::optional<LinkCollider> ParseLinkCollider(const std::string& name);
+
+/** How the world integrates. Every figure is printed with the results. */
+struct PhysicsSettings {
+  SolverKind solver{SolverKind::kSequentialImpulse};
+  /** Fixed time step (s); one Bullet step per call, no sub-stepping. */
+  double time_step_s{1e-3};
+  /** Constraint solver iterations per step (sequential impulse; MLCP's PGS fallback). */
+  int solver_iterations{100};
+  Eigen::Vector3d gravity_m_s2{0.0, 0.0, -9.81};
+  /** Coulomb friction coefficient of every collider (the pair uses the product of the two, so the
+   *  default 0.9 gives 0.81 between two parts: rubber-faced pad on steel, our assumption). */
+  double friction{0.9};
+  double restitution{0.0};
+  /** Collision margin of boxes, cylinders and hulls (Bullet's default, 0.04 m, exceeds the parts). */
+  double collision_margin_m{2e-4};
+  /** Bullet's per-coordinate velocity clamp (default 100, which stalls the light bolt's joints). */
+  double max_coordinate_velocity{1e4};
+  /** Joint motor position gain: the fraction of the position error a motor removes per step. */
+  double position_gain{0.2};
+  /** Position correction of the thread's and the fingers' gear constraints (fraction per step). */
+  double gear_erp{0.2};
+  LinkCollider link_collider{LinkCollider::kCapsule};
+};
+
+/** The gripper mounted on the flange. */
+struct GripperMount {
+  PartModel part;
+  /** Pose of the gripper's root link in the robot's tip (flange) frame. */
+  Eigen::Isometry3d X_TG{Eigen::Isometry3d::Identity()};
+  /** Name of the fixed link whose origin is the tool centre point. */
+  std::string tcp_link{"gripper_tcp"};
+  /** Force limit of each finger's closing motor (N): the grip force of each pad. */
+  double grip_force_n{40.0};
+  /** Closing and opening speed of each finger (m/s). */
+  double finger_speed_m_s{0.05};
+  /** Finger joint position the fingers open to (m from fully open); unset = fully open. */
+  std::optional<double> open_position_m;
+};
+
+/** The bolt in its threaded hole: the part's root is the plate (fixed at X_WH), below it a prismatic
+ *  and then a revolute link along the hole's axis. */
+struct BoltMount {
+  PartModel part;
+  /** Pose of the hole frame (the part's root) in the world (= the robot's base frame). */
+  Eigen::Isometry3d X_WH{Eigen::Isometry3d::Identity()};
+  /** Thread pitch (m per turn); the slide follows the turn by pitch / 2 pi (right-hand thread). */
+  double pitch_m{0.001};
+  /** Friction torque of the thread (N m): a zero-velocity motor's torque bound on the turn joint. */
+  double friction_torque_nm{0.05};
+};
+
+/** What to build. The pointers must outlive the world. */
+struct WorldSpec {
+  const RobotModel* robot{nullptr};
+  const RobotGeometry* geometry{nullptr};
+  std::optional<GripperMount> gripper;
+  std::optional<BoltMount> bolt;
+  std::vector<Obstacle> obstacles;
+  PhysicsSettings settings;
+};
+
+enum class BuildStatus { kOk, kInvalidSettings, kMissingInertia, kInvalidPart };
+const char* to_string(BuildStatus status);
+
+/** A robot link in contact with an obstacle during one step. */
+struct RobotSceneContact {
+  std::string robot_link;
+  std::string obstacle;
+  double depth_m{0.0};
+  double force_n{0.0};
+};
+
+/** Figures of one step's contacts. */
+struct StepContacts {
+  /** Deepest penetration of any contact (m, >= 0). */
+  double max_penetration_m{0.0};
+  /** Largest normal force of one contact point (applied impulse / time step, N). */
+  double max_contact_force_n{0.0};
+  /** Normal force of the pads on the bolt: the sum over both fingers' contacts with it, halved (N). */
+  double grip_force_n{0.0};
+  std::vector<RobotSceneContact> robot_scene;
+};
+
+/** Gripper motor command. */
+enum class GripperCommand { kOpen, kClose };
+
+/**
+ * The Bullet multibody world (btMultiBodyDynamicsWorld, double precision): the robot as a btMultiBody
+ * built from the RobotModel and its URDF inertials (each body's link frame is its principal frame of
+ * inertia), joint limit constraints and effort-bounded joint motors; the gripper fixed to the flange,
+ * its fingers prismatic, coupled by a gear constraint and each closed by a force-limited motor; the
+ * bolt as a multibody on the hole frame whose prismatic and revolute links are coupled by a gear
+ * constraint (ratio -pitch / 2 pi) and whose turn is held back by a bounded-impulse zero-velocity
+ * motor (thread friction); obstacles as static bodies. Nothing attaches bolt and gripper but contact.
+ *
+ * Single-threaded and deterministic: the same spec and the same calls give the same bits.
+ */
+class PhysicsWorld {
+ public:
+  struct BuildResult {
+    BuildStatus status{BuildStatus::kOk};
+    /** What is wrong, naming the setting or part field (empty when kOk). */
+    std::string message;
+    std::unique_ptr<PhysicsWorld> world;
+  };
+  static BuildResult Build(const WorldSpec& spec);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  const PhysicsSettings& settings() const;
+  double time_s() const;
+
+  /** Puts the robot at q with zero velocity (motor targets q, gripper fingers at `finger_m`). */
+  void ResetRobot(const Eigen::VectorXd& q, double finger_m = 0.0);
+  /** Joint motor targets for the next steps: position q (rad) and velocity qd (rad/s). */
+  void SetJointTargets(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  Eigen::VectorXd joint_positions() const;
+  Eigen::VectorXd joint_velocities() const;
+  /** World pose of every body frame (base, then the frame of each joint rotated by q_i) and the tip:
+   *  the same list as JointFrames of ik/kinematics.h, read from the multibody's link transforms. */
+  std::vector<Eigen::Isometry3d> BodyFrames() const;
+  /** World pose of the tool centre point (the gripper's tcp link); the tip when there is no gripper. */
+  Eigen::Isometry3d ToolFrame() const;
+
+  /** Closes (force-limited at grip_force_n per finger) or opens (to GripperMount::open_position_m,
+   *  the joint's lower limit when unset). */
+  void CommandGripper(GripperCommand command);
+  /** Finger joint position of the first finger (m from fully open). */
+  double finger_position_m() const;
+
+  /** The bolt's slide along the hole axis (m, decreasing as it goes in) and turn about it (rad). */
+  double bolt_slide_m() const;
+  double bolt_turn_rad() const;
+  /** Adds a torque about the hole axis to the bolt for the next step only (tests, N m). */
+  void ApplyBoltTorque(double torque_nm);
+  /** World pose of the bolt link frame (its origin on the head's bearing face, z out of the hole). */
+  Eigen::Isometry3d BoltFrame() const;
+
+  /** Advances one time step; returns that step's contact figures. */
+  StepContacts Step();
+
+ private:
+  struct Impl;
+  explicit PhysicsWorld(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/** Where a bolt's hole must be so that, with the robot at the tool pose X_WT (z into the hole), the
+ *  bolt's grip point (the centre of its widest cylinder collider, the head) is at the tool centre:
+ *  the hole frame's z is -z of the tool, its origin below the head by the slide's q = 0 offset. */
+Eigen::Isometry3d HoleFrameUnderTool(const PartModel& bolt, const Eigen::Isometry3d& X_WT);
+
+}  // namespace srsplan::physics
