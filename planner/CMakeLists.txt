@@ -7,9 +7,10 @@ add_library(srsplan_planner
   reach_check.cpp
   statistics.cpp
   run_pipeline.cpp
+  simulation_step.cpp
 )
 add_library(srsplan::planner ALIAS srsplan_planner)
 target_compile_features(srsplan_planner PUBLIC cxx_std_17)
 target_include_directories(srsplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(srsplan_planner PUBLIC srsplan::ik)
+target_link_libraries(srsplan_planner PUBLIC srsplan::ik srsplan::physics)
 srsplan_warnings(srsplan_planner)

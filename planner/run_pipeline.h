@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include "planner/cartesian_task.h"
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
+#include "scene/physics/screw_simulation.h"
 
 namespace srsplan::planner {
 
@@ -64,6 +66,8 @@ struct SolverOutcome {
   std::string solver_name;
   PathSolution solution;
   PathMetrics metrics;
+  /** The physics check of the solution (the simulate step, issue 11); unset when not simulated. */
+  std::optional<physics::ScrewSimulationResult> simulation;
 };
 
 /** What a run produced. */

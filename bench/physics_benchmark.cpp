@@ -1,0 +1,80 @@
+// The physics check of the screw scenario, measured: every solver's trajectory played in a fresh,
+// identical Bullet world with each constraint solver (depth, slip, penetration, tracking, contacts,
+// time per step, real-time factor), then the SRS trajectory in world variants that show where the
+// step time goes. A plain timing program (wall-clock figures are printed, never asserted).
+//
+//   srsplan_physics_benchmark [scenario.yaml]     (default: scenarios/screw.yaml)
+#include <cstdio>
+#include <string>
+
+#include "app/scenario_loader.h"
+#include "planner/simulation_step.h"
+
+using namespace srsplan;
+
+namespace {
+
+void Print(const std::string& label, const physics::ScrewSimulationResult& r) {
+  std::printf("%-34s %-14s depth %.4f / %.4f mm (%5.1f%%)  slip/stroke max %6.3f deg  penetration %.4f mm  "
+              "contact max %8.1f N  grip max %6.1f N  tracking max %.2e rad  robot-scene contacts %zu  "
+              "%6d steps  %6.1f us/step  %5.2fx real time\n",
+              label.c_str(), physics::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m,
+              r.commanded_depth_m > 0 ? 100.0 * r.depth_m / r.commanded_depth_m : 0.0, r.max_slip_deg_per_stroke,
+              1e3 * r.max_penetration_m, r.max_contact_force_n, r.max_grip_force_n, r.max_tracking_error_rad,
+              r.robot_scene_contacts.size(), r.steps, r.us_per_step, r.real_time_factor);
+  for (const auto& c : r.robot_scene_contacts) {
+    std::printf("    contact %s - %s from %.3f to %.3f s, depth %.4f mm, force %.1f N\n", c.robot_link.c_str(),
+                c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m, c.max_force_n);
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string path = argc > 1 ? argv[1] : SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
+  app::ScenarioPlan plan = app::LoadScenarioPlan(path);
+  const app::Scenario& scenario = plan.runs.front();
+  planner::RunResults results = planner::RunPipeline(scenario.spec, planner::DefaultRunSteps());
+  planner::SimulationSpec sim;
+  sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
+  sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
+  const physics::PartModel gripper = physics::LoadPartModel(sim.gripper_urdf);
+  const physics::PartModel bolt = physics::LoadPartModel(sim.bolt_urdf);
+  const RobotGeometry geometry = RobotGeometry::FromModel(*scenario.spec.model);
+  std::printf("scenario %s: %d path points, time step %.4f s, %d iterations\n", path.c_str(), results.path.size(),
+              sim.settings.time_step_s, sim.settings.solver_iterations);
+
+  const planner::SolverOutcome* srs = nullptr;
+  for (const auto& outcome : results.solvers) {
+    if (outcome.label == "srs") srs = &outcome;
+    for (physics::SolverKind kind : {physics::SolverKind::kSequentialImpulse, physics::SolverKind::kMlcpDantzig}) {
+      planner::SimulationSpec s = sim;
+      s.settings.solver = kind;
+      const auto input = planner::MakeScrewSimulationInput(scenario.spec, s, gripper, bolt, geometry, outcome.solution);
+      Print(outcome.label + " " + physics::to_string(kind), physics::SimulateScrewTask(input));
+    }
+  }
+  if (!srs) return 0;
+
+  // Where the time goes: the SRS trajectory with parts of the world taken away or changed.
+  std::printf("\nSRS trajectory, sequential impulse, world variants:\n");
+  struct Variant {
+    const char* name;
+    int iterations;
+    physics::LinkCollider collider;
+    bool parts;
+  };
+  for (const Variant& v : {Variant{"full world, 100 iterations", 100, physics::LinkCollider::kCapsule, true},
+                           Variant{"full world, 50 iterations", 50, physics::LinkCollider::kCapsule, true},
+                           Variant{"full world, 20 iterations", 20, physics::LinkCollider::kCapsule, true},
+                           Variant{"full world, 10 iterations", 10, physics::LinkCollider::kCapsule, true},
+                           Variant{"convex hull links, 100 it.", 100, physics::LinkCollider::kConvexHull, true}}) {
+    planner::SimulationSpec s = sim;
+    s.settings.solver_iterations = v.iterations;
+    s.settings.link_collider = v.collider;
+    const auto input = planner::MakeScrewSimulationInput(scenario.spec, s, gripper, bolt, geometry, srs->solution);
+    Print(v.name, physics::SimulateScrewTask(input));
+  }
+  return 0;
+}
