@@ -17,11 +17,11 @@ namespace {
 void Print(const std::string& label, const physics::ScrewSimulationResult& r) {
   std::printf("%-34s %-14s depth %.4f / %.4f mm (%5.1f%%)  slip/stroke max %6.3f deg  penetration %.4f mm  "
               "contact max %8.1f N  grip max %6.1f N  tracking max %.2e rad  robot-scene contacts %zu  "
-              "%6d steps  %6.1f us/step  %5.2fx real time\n",
+              "%6d steps (%d MLCP fallbacks)  %6.1f us/step CPU  %5.2fx real time (CPU), %5.2fx (wall)\n",
               label.c_str(), physics::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m,
               r.commanded_depth_m > 0 ? 100.0 * r.depth_m / r.commanded_depth_m : 0.0, r.max_slip_deg_per_stroke,
               1e3 * r.max_penetration_m, r.max_contact_force_n, r.max_grip_force_n, r.max_tracking_error_rad,
-              r.robot_scene_contacts.size(), r.steps, r.us_per_step, r.real_time_factor);
+              r.robot_scene_contacts.size(), r.steps, r.mlcp_fallbacks, r.us_per_step, r.real_time_factor, r.wall_real_time_factor);
   for (const auto& c : r.robot_scene_contacts) {
     std::printf("    contact %s - %s from %.3f to %.3f s, depth %.4f mm, force %.1f N\n", c.robot_link.c_str(),
                 c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m, c.max_force_n);
@@ -63,16 +63,25 @@ int main(int argc, char** argv) {
     const char* name;
     int iterations;
     physics::LinkCollider collider;
-    bool parts;
+    double residual;
+    bool warm;
   };
-  for (const Variant& v : {Variant{"full world, 100 iterations", 100, physics::LinkCollider::kCapsule, true},
-                           Variant{"full world, 50 iterations", 50, physics::LinkCollider::kCapsule, true},
-                           Variant{"full world, 20 iterations", 20, physics::LinkCollider::kCapsule, true},
-                           Variant{"full world, 10 iterations", 10, physics::LinkCollider::kCapsule, true},
-                           Variant{"convex hull links, 100 it.", 100, physics::LinkCollider::kConvexHull, true}}) {
+  const auto capsule = physics::LinkCollider::kCapsule;
+  for (const Variant& v : {Variant{"full world, 100 iterations", 100, capsule, 0.0, false},
+                           Variant{"50 iterations", 50, capsule, 0.0, false},
+                           Variant{"20 iterations", 20, capsule, 0.0, false},
+                           Variant{"10 iterations", 10, capsule, 0.0, false},
+                           Variant{"convex hull links", 100, physics::LinkCollider::kConvexHull, 0.0, false},
+                           Variant{"articulated warm start", 100, capsule, 0.0, true},
+                           Variant{"residual threshold 1e-9", 100, capsule, 1e-9, false},
+                           Variant{"residual threshold 1e-12", 100, capsule, 1e-12, false},
+                           Variant{"warm start + residual 1e-9", 100, capsule, 1e-9, true},
+                           Variant{"warm start + residual 1e-12", 100, capsule, 1e-12, true}}) {
     planner::SimulationSpec s = sim;
     s.settings.solver_iterations = v.iterations;
     s.settings.link_collider = v.collider;
+    s.settings.residual_threshold = v.residual;
+    s.settings.articulated_warm_start = v.warm;
     const auto input = planner::MakeScrewSimulationInput(scenario.spec, s, gripper, bolt, geometry, srs->solution);
     Print(v.name, physics::SimulateScrewTask(input));
   }

@@ -161,6 +161,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btDantzigSolver> dantzig;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  btMultiBodyMLCPConstraintSolver* mlcp{nullptr};
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
@@ -520,6 +521,7 @@ std::string ValidateSettings(const PhysicsSettings& s) {
   if (!(s.position_gain > 0.0 && s.position_gain <= 1.0)) return bad("position_gain", "a number in (0, 1]", s.position_gain);
   if (!(s.gear_erp >= 0.0 && s.gear_erp <= 1.0)) return bad("gear_erp", "a number in [0, 1]", s.gear_erp);
   if (!s.gravity_m_s2.allFinite()) return "gravity_m_s2: expected three finite numbers";
+  if (!(s.residual_threshold >= 0.0)) return bad("residual_threshold", "a non-negative number", s.residual_threshold);
   return {};
 }
 
@@ -634,7 +636,9 @@ PhysicsWorld::BuildResult PhysicsWorld::Build(const WorldSpec& spec) {
   w.broadphase = std::make_unique<btDbvtBroadphase>();
   if (spec.settings.solver == SolverKind::kMlcpDantzig) {
     w.dantzig = std::make_unique<btDantzigSolver>();
-    w.solver = std::make_unique<btMultiBodyMLCPConstraintSolver>(w.dantzig.get());
+    auto mlcp = std::make_unique<btMultiBodyMLCPConstraintSolver>(w.dantzig.get());
+    w.mlcp = mlcp.get();
+    w.solver = std::move(mlcp);
   } else {
     w.solver = std::make_unique<btMultiBodyConstraintSolver>();
   }
@@ -642,6 +646,8 @@ PhysicsWorld::BuildResult PhysicsWorld::Build(const WorldSpec& spec) {
                                                        w.config.get());
   w.world->setGravity(ToBt(spec.settings.gravity_m_s2));
   w.world->getSolverInfo().m_numIterations = spec.settings.solver_iterations;
+  w.world->getSolverInfo().m_leastSquaresResidualThreshold = spec.settings.residual_threshold;
+  if (spec.settings.articulated_warm_start) w.world->getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
   w.BuildRobot();
   if (spec.bolt) w.BuildBolt();
   w.BuildObstacles();
@@ -705,6 +711,8 @@ Eigen::Isometry3d PhysicsWorld::ToolFrame() const {
   if (w.palm_link < 0) return BodyFrames().back();
   return w.LinkFrame(w.robot.get(), w.palm_link, w.robot_X_JC[static_cast<std::size_t>(w.palm_link)]) * w.X_GT_tcp;
 }
+
+int PhysicsWorld::mlcp_fallbacks() const { return impl_->mlcp ? impl_->mlcp->getNumFallbacks() : 0; }
 
 void PhysicsWorld::CommandGripper(GripperCommand command) { impl_->gripper_command = command; }
 

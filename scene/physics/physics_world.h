@@ -48,6 +48,12 @@ struct PhysicsSettings {
   /** Position correction of the thread's and the fingers' gear constraints (fraction per step). */
   double gear_erp{0.2};
   LinkCollider link_collider{LinkCollider::kCapsule};
+  /** The solver stops iterating once the squared residual is below this (Bullet's
+   *  m_leastSquaresResidualThreshold; 0 = always run every iteration, Bullet's default). */
+  double residual_threshold{0.0};
+  /** Warm-start the multibody constraints (joint motors, limits, gears, multibody contacts) with
+   *  the last step's impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING; off by default). */
+  bool articulated_warm_start{false};
 };
 
 /** The gripper mounted on the flange. */
@@ -164,6 +170,9 @@ class PhysicsWorld {
   void ApplyBoltTorque(double torque_nm);
   /** World pose of the bolt link frame (its origin on the head's bearing face, z out of the hole). */
   Eigen::Isometry3d BoltFrame() const;
+
+  /** Steps on which the MLCP solver failed and Bullet fell back to sequential impulse (0 for SI). */
+  int mlcp_fallbacks() const;
 
   /** Advances one time step; returns that step's contact figures. */
   StepContacts Step();

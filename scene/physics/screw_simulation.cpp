@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include <time.h>
+
 #include "ik/kinematics.h"
 
 namespace srsplan::physics {
@@ -31,6 +33,13 @@ const char* to_string(ScrewSimulationStatus status) {
 }
 
 namespace {
+
+// CPU time of the calling thread (s): the step cost without the time other processes take the core.
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -174,7 +183,7 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
   std::size_t seg = 0;
   const int steps = static_cast<int>(std::ceil(total_s / dt - 1e-9));
   Eigen::VectorXd q_ref(n), qd_ref(n);
-  double wall = 0.0;
+  double wall = 0.0, cpu = 0.0;
   for (int k = 1; k <= steps; ++k) {
     const double time = k * dt;
     while (seg + 1 < timeline.size() && time > timeline[seg].begin_s + timeline[seg].duration_s) ++seg;
@@ -187,7 +196,9 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
     world.CommandGripper(closed ? GripperCommand::kClose : GripperCommand::kOpen);
 
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = ThreadCpuSeconds();
     const StepContacts contacts = world.Step();
+    cpu += ThreadCpuSeconds() - cpu_start;
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     // Rolls, unwrapped step by step; the commanded depth follows the reference roll in strokes.
@@ -248,10 +259,13 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
   for (double s : result.slip_deg_per_stroke) result.max_slip_deg_per_stroke = std::max(result.max_slip_deg_per_stroke, s);
   result.depth_m = slide0 - world.bolt_slide_m();
   result.steps = steps;
+  result.mlcp_fallbacks = world.mlcp_fallbacks();
   result.simulated_s = steps * dt;
   result.wall_s = wall;
-  result.us_per_step = steps > 0 ? 1e6 * wall / steps : 0.0;
-  result.real_time_factor = wall > 0.0 ? result.simulated_s / wall : 0.0;
+  result.cpu_s = cpu;
+  result.us_per_step = steps > 0 ? 1e6 * cpu / steps : 0.0;
+  result.real_time_factor = cpu > 0.0 ? result.simulated_s / cpu : 0.0;
+  result.wall_real_time_factor = wall > 0.0 ? result.simulated_s / wall : 0.0;
   return result;
 }
 

@@ -86,11 +86,17 @@ struct ScrewSimulationResult {
   double max_tracking_error_rad{0.0};
   std::vector<ContactInterval> robot_scene_contacts;
   int steps{0};
+  /** Steps on which MLCP failed and fell back to sequential impulse. */
+  int mlcp_fallbacks{0};
   double simulated_s{0.0};
-  /** Wall time spent in PhysicsWorld::Step (s), its mean per step (us) and simulated / wall time. */
+  /** Time spent in PhysicsWorld::Step: wall (s) and the thread's CPU time (s; what one core spends,
+   *  without the time other processes hold it), the CPU time per step (us), simulated time over CPU
+   *  time (the real-time factor on one core) and over wall time. */
   double wall_s{0.0};
+  double cpu_s{0.0};
   double us_per_step{0.0};
   double real_time_factor{0.0};
+  double wall_real_time_factor{0.0};
   std::vector<ScrewSample> samples;
 };
 
