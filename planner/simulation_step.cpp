@@ -17,16 +17,28 @@ double HeadDiameter(const physics::PartModel& bolt) {
 
 class SimulationStep final : public RunStep {
  public:
-  explicit SimulationStep(SimulationSpec sim) : sim_(std::move(sim)) {}
   const char* name() const override { return "simulate"; }
   void Run(const RunSpec& spec, RunResults* results, const RunProgress& progress) const override {
-    const physics::PartModel gripper = physics::LoadPartModel(sim_.gripper_urdf);
-    const physics::PartModel bolt = physics::LoadPartModel(sim_.bolt_urdf);
-    const RobotGeometry geometry = RobotGeometry::FromModel(*spec.model);
+    if (!spec.simulate) return;
+    const SimulationSpec& sim = *spec.simulate;
+    physics::PartModel gripper, bolt;
+    try {
+      gripper = physics::LoadPartModel(sim.gripper_urdf);
+      bolt = physics::LoadPartModel(sim.bolt_urdf);
+    } catch (const ModelError& e) {
+      throw RunSpecError("simulate", e.what());
+    }
+    // The scene's collision geometry when there is a scene (the same capsules and hulls), else fitted here.
+    std::unique_ptr<const RobotGeometry> own;
+    const RobotGeometry* geometry = results->geometry.get();
+    if (!geometry) {
+      own = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*spec.model));
+      geometry = own.get();
+    }
     for (SolverOutcome& outcome : results->solvers) {
       if (progress) progress("simulate", outcome.label, 0, 1);
       physics::ScrewSimulationInput input =
-          MakeScrewSimulationInput(spec, sim_, gripper, bolt, geometry, outcome.solution);
+          MakeScrewSimulationInput(spec, sim, gripper, bolt, *geometry, outcome.solution);
       outcome.simulation = physics::SimulateScrewTask(input);
       if (outcome.simulation->status == physics::ScrewSimulationStatus::kWorldInvalid) {
         throw RunSpecError("simulate", outcome.simulation->message);
@@ -34,9 +46,6 @@ class SimulationStep final : public RunStep {
       if (progress) progress("simulate", outcome.label, 1, 1);
     }
   }
-
- private:
-  SimulationSpec sim_;
 };
 
 }  // namespace
@@ -51,7 +60,7 @@ physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, cons
   input.world.robot = spec.model;
   input.world.geometry = &geometry;
   input.world.settings = sim.settings;
-  input.world.obstacles = sim.obstacles;
+  if (spec.scene) input.world.obstacles = spec.scene->obstacles;
   physics::GripperMount g;
   g.part = gripper;
   g.grip_force_n = sim.grip_force_n;
@@ -76,6 +85,6 @@ physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, cons
   return input;
 }
 
-std::unique_ptr<RunStep> MakeSimulationStep(SimulationSpec sim) { return std::make_unique<SimulationStep>(std::move(sim)); }
+std::unique_ptr<RunStep> MakeSimulationStep() { return std::make_unique<SimulationStep>(); }
 
 }  // namespace srsplan::planner
