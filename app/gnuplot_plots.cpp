@@ -107,6 +107,26 @@ std::string PlotScript(const PlotSpec& spec) {
     Figure(gp, "elbow", body.str());
   }
 
+  if (spec.simulation) {
+    // The physics run: bolt depth (solid) against the commanded depth (dashed), and slip per stroke.
+    std::ostringstream body;
+    body << Prelude() << "set multiplot layout 2,1 title " << Quoted(spec.title + ": bolt depth and slip (Bullet)")
+         << " noenhanced\nset xlabel 'time (s)'\nset ylabel 'depth (mm)'\nplot ";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      const std::string csv = Quoted("simulation_" + spec.labels[i] + ".csv");
+      body << (i ? ", \\\n     " : "") << csv << " skip 1 using 1:($4*1e3) with lines lw 1.5 lc " << i + 1 << " title "
+           << Quoted(spec.labels[i]) << ", \\\n     " << csv << " skip 1 using 1:($5*1e3) with lines dt 2 lc " << i + 1
+           << " title " << Quoted(spec.labels[i] + " commanded");
+    }
+    body << "\nset ylabel 'slip in the stroke (deg)'\nplot ";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      body << (i ? ", \\\n     " : "") << Quoted("simulation_" + spec.labels[i] + ".csv")
+           << " skip 1 using 1:6 with lines lw 1.5 lc " << i + 1 << " title " << Quoted(spec.labels[i]);
+    }
+    body << "\nunset multiplot\n";
+    Figure(gp, "simulation", body.str());
+  }
+
   if (spec.scene) {
     // Clearance along the path: the robot's minimum (solid) and the elbow's (dashed), in mm.
     std::ostringstream body;

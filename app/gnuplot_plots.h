@@ -17,6 +17,9 @@ struct PlotSpec {
    *  path, zero and margin lines) and `topview` (the obstacles and each solver's elbow trail). */
   bool scene{false};
   double clearance_margin_m{0.0};
+  /** With a physics run: simulation_<label>.csv per solver; draws `simulation` (bolt depth against the
+   *  commanded depth, and slip, against time). */
+  bool simulation{false};
 };
 
 /** Writes plots.gp into `dir`: run in that folder, gnuplot draws joints_<label>, drift (closed paths)

@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run_cmd->add_flag("--force", run.force, "Replace an existing results folder (only once the run succeeded)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress display");
+  run_cmd->add_flag("--simulate", run.simulate,
+                    "Play every solver's trajectory in the Bullet world (screw tasks; the file's simulate: section)");
 
   srsplan::app::ModelArgs model;
   CLI::App* model_cmd = app.add_subcommand("model", "Print a robot description: chain, SRS check, meshes");

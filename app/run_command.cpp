@@ -131,6 +131,27 @@ void PrintClearanceTable(const planner::RunResults& results) {
   }
 }
 
+void PrintSimulationTable(const planner::RunResults& results) {
+  bool any = false;
+  for (const auto& o : results.solvers) any = any || o.simulation.has_value();
+  if (!any) return;
+  std::printf("  physics (Bullet): bolt depth against commanded, slip, penetration, tracking, contacts, speed:\n");
+  std::printf("  %-16s %-10s %9s %9s %10s %9s %10s %9s %8s %9s\n", "solver", "status", "depth_mm", "cmd_mm", "slip_deg",
+              "pen_mm", "track_rad", "contacts", "us/step", "x_realtime");
+  for (const auto& o : results.solvers) {
+    if (!o.simulation) continue;
+    const physics::ScrewSimulationResult& r = *o.simulation;
+    std::printf("  %-16s %-10s %9.4f %9.4f %10.3f %9.4f %10.2e %9zu %8.1f %9.2f\n", o.label.c_str(),
+                physics::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
+                1e3 * r.max_penetration_m, r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step,
+                r.real_time_factor);
+    for (const auto& c : r.robot_scene_contacts) {
+      std::printf("  %-16s   contact %s / %s from %.3f to %.3f s, depth %.2f mm\n", "", c.robot_link.c_str(),
+                  c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m);
+    }
+  }
+}
+
 // Writes one run's files into `dir` and returns its metrics.json object.
 nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
                         const std::string& machine) {
@@ -140,6 +161,7 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
   for (const auto& o : outcomes) {
     WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
     if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
+    if (o.simulation) WriteFileAtomically((dir / ("simulation_" + o.label + ".csv")).string(), SimulationCsv(*o.simulation));
   }
   if (s.spec.scene) WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
   if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
@@ -169,6 +191,14 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
   j["solver_names"] = names;
   if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, results);
   j["solvers"] = SolversJson(results);
+  if (s.spec.simulate) {
+    j["simulation_settings"] = SimulationSettingsJson(*s.spec.simulate);
+    nlohmann::json sim = nlohmann::json::object();
+    for (const auto& o : outcomes) {
+      if (o.simulation) sim[o.label] = SimulationJson(*o.simulation);
+    }
+    j["simulation"] = sim;
+  }
   WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
   if (s.plots) {
     PlotSpec spec;
@@ -179,6 +209,7 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
     spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task);
     spec.scene = s.spec.scene.has_value();
     if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
+    spec.simulation = s.spec.simulate.has_value();
     WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
   }
   return j;
@@ -190,6 +221,7 @@ int RunScenario(const RunArgs& args) {
   LoadOptions load;
   load.set = args.set;
   load.solvers = SplitList(args.solvers);
+  load.simulate = args.simulate;
   const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
   StagedDirectory staged(out, args.force);
@@ -237,6 +269,7 @@ int RunScenario(const RunArgs& args) {
     const std::string name = s.run_name.empty() ? s.name : s.run_name;
     PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
     PrintClearanceTable(results[i]);
+    PrintSimulationTable(results[i]);
   }
   std::printf("results: %s\n", staged.target().string().c_str());
   for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());

@@ -16,6 +16,8 @@ struct RunArgs {
   std::vector<std::string> set;
   bool force{false};
   bool quiet{false};
+  /** Play every solver's trajectory in the physics world (as `simulate: {enabled: true}`). */
+  bool simulate{false};
 };
 
 /**

@@ -246,4 +246,79 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
   return out;
 }
 
+std::string SimulationCsv(const physics::ScrewSimulationResult& result) {
+  std::string out = "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m\n";
+  for (const auto& sample : result.samples) {
+    Append(&out, sample.time_s);
+    out += std::string(",") + physics::to_string(sample.phase) + "," + std::to_string(sample.stroke);
+    for (double v : {sample.depth_m, sample.commanded_depth_m, sample.slip_deg, sample.tracking_error_rad,
+                     sample.grip_force_n, sample.finger_m}) {
+      out += ",";
+      Append(&out, v);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const auto& c : r.robot_scene_contacts) {
+    contacts.push_back({{"link", c.robot_link},
+                        {"obstacle", c.obstacle},
+                        {"begin_s", c.begin_s},
+                        {"end_s", c.end_s},
+                        {"max_depth_m", c.max_depth_m},
+                        {"max_force_n", c.max_force_n}});
+  }
+  nlohmann::json j;
+  j["status"] = physics::to_string(r.status);
+  j["message"] = r.message;
+  j["depth_m"] = r.depth_m;
+  j["commanded_depth_m"] = r.commanded_depth_m;
+  j["max_slip_deg_per_stroke"] = r.max_slip_deg_per_stroke;
+  j["slip_deg_per_stroke"] = r.slip_deg_per_stroke;
+  j["max_penetration_m"] = r.max_penetration_m;
+  j["max_contact_force_n"] = r.max_contact_force_n;
+  j["max_grip_force_n"] = r.max_grip_force_n;
+  j["max_tracking_error_rad"] = r.max_tracking_error_rad;
+  j["robot_scene_contacts"] = contacts;
+  j["real_time_factor"] = r.real_time_factor;
+  j["wall_real_time_factor"] = r.wall_real_time_factor;
+  j["us_per_step"] = r.us_per_step;
+  j["steps"] = r.steps;
+  j["simulated_s"] = r.simulated_s;
+  j["mlcp_fallbacks"] = r.mlcp_fallbacks;
+  return j;
+}
+
+nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec) {
+  const physics::PhysicsSettings& p = spec.settings;
+  nlohmann::json j;
+  j["engine"] = "Bullet 3.24 btMultiBodyDynamicsWorld, double precision";
+  j["solver"] = physics::to_string(p.solver);
+  j["time_step_s"] = p.time_step_s;
+  j["iterations"] = p.solver_iterations;
+  j["gravity_m_s2"] = {p.gravity_m_s2.x(), p.gravity_m_s2.y(), p.gravity_m_s2.z()};
+  j["friction"] = p.friction;
+  j["restitution"] = p.restitution;
+  j["collision_margin_m"] = p.collision_margin_m;
+  j["link_collider"] = physics::to_string(p.link_collider);
+  j["residual_threshold"] = p.residual_threshold;
+  j["position_gain"] = p.position_gain;
+  j["gear_erp"] = p.gear_erp;
+  j["max_coordinate_velocity"] = p.max_coordinate_velocity;
+  j["grip_force_n"] = spec.grip_force_n;
+  j["finger_speed_m_s"] = spec.finger_speed_m_s;
+  j["thread_friction_torque_nm"] = spec.thread_friction_torque_nm;
+  j["open_clearance_m"] = spec.open_clearance_m;
+  j["speed_fraction"] = spec.options.speed_fraction;
+  j["approach_lift_m"] = spec.options.approach_lift_m;
+  j["close_time_s"] = spec.options.close_time_s;
+  j["open_time_s"] = spec.options.open_time_s;
+  j["gripper_urdf"] = spec.gripper_urdf;
+  j["bolt_urdf"] = spec.bolt_urdf;
+  return j;
+}
+
 }  // namespace srsplan::app

@@ -11,6 +11,7 @@
 
 #include "app/yaml_reader_internal.h"
 #include "ik/srs_structure.h"
+#include "planner/simulation_spec.h"
 #include "scene/collision_world.h"
 #include "scene/motion_check.h"
 #include "scene/obstacle.h"
@@ -796,6 +797,113 @@ planner::SceneSpec ReadScene(Ctx& ctx, const YAML::Node& node, const std::string
 // --- the top level ------------------------------------------------------------------------------
 
 // A run being read.
+// --- simulate ---------------------------------------------------------------------------------
+
+// The physics world's fields (issue 11): the defaults are read off the option structs.
+struct SimulateBuild {
+  bool enabled{false};
+  planner::SimulationSpec spec;
+};
+
+const Section<SimulateBuild>& SimulateSection() {
+  using P = physics::PhysicsSettings;
+  using O = physics::ScrewSimulationOptions;
+  using S = planner::SimulationSpec;
+  static const Section<SimulateBuild> s{{
+      {"enabled", "false", "play every solver's trajectory in the Bullet world (also `srsplan run --simulate`)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) { b->enabled = internal::Bool(c.doc, n, f); }},
+      {"solver", physics::to_string(P{}.solver), "constraint solver: sequential_impulse or mlcp_dantzig",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.settings.solver =
+             *physics::ParseSolverKind(internal::Choice(c.doc, n, f, {"sequential_impulse", "mlcp_dantzig"}));
+       }},
+      {"time_step_s", Num(P{}.time_step_s),
+       "fixed step (s), at most " + Num(physics::kMaxStableTimeStep_s) + " (above it the gripped bolt is not stable)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         const double v = internal::Positive(c.doc, n, f);
+         if (v > physics::kMaxStableTimeStep_s) {
+           c.doc.Fail(f, "expected a step of at most " + Num(physics::kMaxStableTimeStep_s) +
+                             " s (above it the gripped bolt is not integrated stably), got " + Num(v));
+         }
+         b->spec.settings.time_step_s = v;
+       }},
+      {"iterations", Int(P{}.solver_iterations), "constraint solver iterations per step",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.settings.solver_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1, 100000));
+       }},
+      {"gravity_m_s2", "[0, 0, -9.81]", "gravity in the base frame",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         const auto v = internal::Numbers(c.doc, n, f, 3);
+         b->spec.settings.gravity_m_s2 = Eigen::Vector3d(v[0], v[1], v[2]);
+       }},
+      {"friction", Num(P{}.friction), "Coulomb coefficient of every collider (a pair uses the product)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.settings.friction = internal::NonNegative(c.doc, n, f);
+       }},
+      {"restitution", Num(P{}.restitution), "restitution of every collider, in [0, 1]",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         const double v = internal::NonNegative(c.doc, n, f);
+         if (v > 1.0) c.doc.Fail(f, "expected a number in [0, 1], got " + Num(v));
+         b->spec.settings.restitution = v;
+       }},
+      {"collision_margin_m", Num(P{}.collision_margin_m), "margin of boxes, cylinders and hulls (m, at most 0.001)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         const double v = internal::Positive(c.doc, n, f);
+         if (v > 1e-3) c.doc.Fail(f, "expected a margin of at most 0.001 m (smaller than the parts), got " + Num(v));
+         b->spec.settings.collision_margin_m = v;
+       }},
+      {"link_collider", physics::to_string(P{}.link_collider), "the arm's colliders from the scene geometry: capsule or convex_hull",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.settings.link_collider = *physics::ParseLinkCollider(internal::Choice(c.doc, n, f, {"capsule", "convex_hull"}));
+       }},
+      {"residual_threshold", Num(P{}.residual_threshold), "the solver stops early below this squared residual (0 = never)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.settings.residual_threshold = internal::NonNegative(c.doc, n, f);
+       }},
+      {"grip_force_n", Num(S{}.grip_force_n), "force of each finger's closing motor (N), up to the finger joint's effort",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) { b->spec.grip_force_n = internal::Positive(c.doc, n, f); }},
+      {"finger_speed_m_s", Num(S{}.finger_speed_m_s), "closing and opening speed of each finger (m/s)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.finger_speed_m_s = internal::Positive(c.doc, n, f);
+       }},
+      {"thread_friction_torque_nm", Num(S{}.thread_friction_torque_nm), "friction torque of the thread (N m); the pitch is the task's",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.thread_friction_torque_nm = internal::NonNegative(c.doc, n, f);
+       }},
+      {"open_clearance_m", Num(S{}.open_clearance_m), "gap between each pad and the head when the gripper opens between strokes",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.open_clearance_m = internal::NonNegative(c.doc, n, f);
+       }},
+      {"speed_fraction", Num(O{}.speed_fraction), "joints move at most this fraction of their velocity limits, in (0, 1]",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         const double v = internal::Positive(c.doc, n, f);
+         if (v > 1.0) c.doc.Fail(f, "expected a fraction in (0, 1], got " + Num(v));
+         b->spec.options.speed_fraction = v;
+       }},
+      {"approach_lift_m", Num(O{}.approach_lift_m), "the approach starts this far above the grip pose (m)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.options.approach_lift_m = internal::NonNegative(c.doc, n, f);
+       }},
+      {"close_time_s", Num(O{}.close_time_s), "time given to the gripper to close on the head (s)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.options.close_time_s = internal::Positive(c.doc, n, f);
+       }},
+      {"open_time_s", Num(O{}.open_time_s), "time given to the gripper to open (s)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.options.open_time_s = internal::Positive(c.doc, n, f);
+       }},
+      {"gripper_urdf", "the bundled gripper_2f85 URDF", "the gripper (relative to the scenario file)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.gripper_urdf = c.doc.Resolve(internal::Text(c.doc, n, f));
+       }},
+      {"bolt_urdf", "the bundled m6_bolt URDF", "the bolt and its plate (relative to the scenario file)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.bolt_urdf = c.doc.Resolve(internal::Text(c.doc, n, f));
+       }},
+  }};
+  return s;
+}
+
 struct RunBuild {
   Scenario* s{nullptr};
   CollisionModel collision{CollisionWorldOptions{}.model};
@@ -804,6 +912,7 @@ struct RunBuild {
   const YAML::Node* sweep_solvers{nullptr};  // a sweep file's solvers replace the run's
   const Doc* sweep_doc{nullptr};
   std::optional<double> sweep_tolerance_m;
+  SimulateBuild simulate;
 };
 
 const Section<RunBuild>& RobotSection() {
@@ -912,6 +1021,8 @@ const Section<RunBuild>& TopSection() {
          Ctx scene_ctx{scene_doc, c.model, c.srs, c.srs_error};
          b->s->spec.scene = ReadScene(scene_ctx, internal::ReadYaml(file), "", b->collision);
        }},
+      {"simulate", "", "the physics check of a screw task (fields below)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) { SimulateSection().Read(c, n, f, &b->simulate); }},
       {"outputs", "", "outputs (fields below)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) { OutputsSection().Read(c, n, f, b); }},
   }};
@@ -944,6 +1055,16 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
   }
   s.spec.task = ReadTask(ctx, Child(root, "task"), s.spec.initial_joints);
   s.spec.name = s.name;
+  if (b->simulate.enabled || (b->options && b->options->simulate)) {
+    if (!std::holds_alternative<planner::ScrewTask>(s.spec.task)) {
+      doc.Fail(Has(root, "simulate") ? "simulate.enabled" : "task.kind",
+               "the physics world plays screw tasks only (task.kind: screw)");
+    }
+    planner::SimulationSpec sim = b->simulate.spec;
+    if (sim.gripper_urdf.empty()) sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
+    if (sim.bolt_urdf.empty()) sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
+    s.spec.simulate = sim;
+  }
   for (const auto& entry : s.spec.solvers) {
     if (entry.q0_auto && !s.spec.scene) {
       doc.Fail("solvers." + entry.label + ".q0", "auto needs a scene (a scene or scene_file section): it maximises the "
@@ -1085,6 +1206,8 @@ std::string ScenarioReferenceMarkdown() {
       }
     } else if (f.key == "outputs") {
       AddRows(OutputsSection(), "", "outputs.", &rows);
+    } else if (f.key == "simulate") {
+      AddRows(SimulateSection(), "", "simulate.", &rows);
     } else if (f.key == "solvers") {
       rows.push_back({"`solvers`", f.default_text, f.meaning});
       rows.push_back({"`solvers.L.solver`", "L", "the registered solver: " + SolverNameList()});

@@ -54,6 +54,8 @@ struct LoadOptions {
   /** Solver labels to run, in this order; empty = all of the file's. A name the file does not list
    *  but the registry knows runs with its default options. */
   std::vector<std::string> solvers;
+  /** Play every solver's trajectory in the physics world (`--simulate`), whatever `simulate.enabled` says. */
+  bool simulate{false};
 };
 
 /** Loads, validates and resolves `path` (robot loaded, joints mapped). Throws ScenarioError. */
