@@ -146,8 +146,8 @@ void PrintSimulationTable(const planner::RunResults& results) {
                 1e3 * r.max_penetration_m, r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step,
                 r.real_time_factor);
     for (const auto& c : r.robot_scene_contacts) {
-      std::printf("  %-16s   contact %s / %s from %.3f to %.3f s, depth %.2f mm\n", "", c.robot_link.c_str(),
-                  c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m);
+      std::printf("  %-16s   contact %s / %s from %.3f to %.3f s, depth %.4f mm, force %.1f N\n", "", c.robot_link.c_str(),
+                  c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m, c.max_force_n);
     }
   }
 }

@@ -57,9 +57,6 @@ const char* to_string(BuildStatus status) {
 
 namespace {
 
-// Largest time step accepted: above it the 7 g bolt between two stiff pads is not integrated stably
-// (contact stiffness over the bolt's mass; see the README's physics section).
-constexpr double kMaxTimeStep_s = 2e-3;
 // Impulse bound of the gear constraints (N s or N m s per step): never reached, the coupling is rigid.
 constexpr double kGearMaxImpulse = 1e4;
 
@@ -505,8 +502,8 @@ std::string ValidateSettings(const PhysicsSettings& s) {
   auto bad = [](const char* field, const std::string& expected, double got) {
     return std::string(field) + ": expected " + expected + ", got " + std::to_string(got);
   };
-  if (!(s.time_step_s > 0.0) || !(s.time_step_s <= kMaxTimeStep_s)) {
-    return bad("time_step_s", "a step in (0, " + std::to_string(kMaxTimeStep_s) + "] s (above it the gripped bolt is not stable)",
+  if (!(s.time_step_s > 0.0) || !(s.time_step_s <= kMaxStableTimeStep_s)) {
+    return bad("time_step_s", "a step in (0, " + std::to_string(kMaxStableTimeStep_s) + "] s (above it the gripped bolt is not stable)",
                s.time_step_s);
   }
   if (s.solver_iterations < 1) return bad("solver_iterations", "a positive count", s.solver_iterations);
@@ -571,7 +568,7 @@ std::string ValidateParts(const WorldSpec& spec) {
       const double opening = (fingers[0]->X_PL.translation() - fingers[1]->X_PL.translation()).norm();
       const double head = WidestCylinderDiameter(spec.bolt->part.links[2], nullptr);
       if (!(head < opening)) {
-        return "gripper: " + g.source + ": the open gripper (" + std::to_string(opening) +
+        return "gripper_urdf: " + g.source + ": the open gripper (" + std::to_string(opening) +
                " m between the pads) is too narrow for the bolt head (" + std::to_string(head) + " m)";
       }
     }
