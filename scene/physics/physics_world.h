@@ -27,6 +27,11 @@ enum class LinkCollider { kCapsule, kConvexHull };
 const char* to_string(LinkCollider kind);
 std::optional<LinkCollider> ParseLinkCollider(const std::string& name);
 
+/** Largest time step accepted (s). Measured on the gripped head (40 N per pad, a quarter turn): the
+ *  pads' penetration on closing grows from 0.013 mm at 1 ms to 0.043, 0.070 and 0.24 mm at 2, 3 and 5 ms,
+ *  and at 8 ms the grip force no longer settles to the commanded one (28 of 40 N). */
+constexpr double kMaxStableTimeStep_s = 5e-3;
+
 /** How the world integrates. Every figure is printed with the results. */
 struct PhysicsSettings {
   SolverKind solver{SolverKind::kSequentialImpulse};
