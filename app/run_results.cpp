@@ -249,12 +249,12 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
 std::string SimulationCsv(const physics::ScrewSimulationResult& result) {
   std::string out = "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m\n";
   for (const auto& sample : result.samples) {
-    Append(&out, sample.time_s);
-    out += std::string(",") + physics::to_string(sample.phase) + "," + std::to_string(sample.stroke);
+    char time[40];
+    std::snprintf(time, sizeof time, "%.17g", sample.time_s);
+    out += std::string(time) + "," + physics::to_string(sample.phase) + "," + std::to_string(sample.stroke);
     for (double v : {sample.depth_m, sample.commanded_depth_m, sample.slip_deg, sample.tracking_error_rad,
                      sample.grip_force_n, sample.finger_m}) {
-      out += ",";
-      Append(&out, v);
+      Append(&out, v);  // ",value"
     }
     out += "\n";
   }

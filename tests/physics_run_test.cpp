@@ -2,6 +2,7 @@
 // world drives the bolt to the depth the thread's closed form gives (pitch x turns) without slipping,
 // the same bits twice; near the pillar the swinging KDL elbow is reported in contact; bad simulate input
 // fails naming the field and leaves nothing behind. Figures read back from metrics.json.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -49,6 +50,9 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
   EXPECT_EQ(m.at("simulation_settings").at("time_step_s").get<double>(), 0.001);
   const std::string csv = ReadText(a / "simulation_srs.csv");
   EXPECT_EQ(csv.rfind("time_s,phase,stroke,depth_m", 0), 0u);
+  const std::string row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 8) << row;
+  EXPECT_EQ(row.rfind("0.01,approach,0,", 0), 0u) << row;
   // Determinism: the same scenario gives the same bits (single-threaded, fixed step).
   r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + b.string() + "'" + args);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -264,6 +264,97 @@ TEST(PhysicsWorld, ObstacleInTheElbowsPathIsReportedAsContact) {
   }
 }
 
+
+TEST(PhysicsWorld, DroppedBoltComesToRestOnThePlate) {
+  WorldSpec spec = BoltOnlySpec(0.0);
+  spec.bolt->free = true;  // no thread: it falls 8 mm through the opening until its head meets the plate
+  auto world = BuildOrFail(spec);
+  ASSERT_TRUE(world);
+  const Eigen::Vector3d z = spec.bolt->X_WH.linear().col(2), top = spec.bolt->X_WH.translation();
+  EXPECT_NEAR((world->BoltFrame().translation() - top).dot(z), 0.008, 1e-12);
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  for (int i = 1; i <= 2000; ++i) {
+    world->Step();
+    if (i == 1900) before = world->BoltFrame().translation();
+  }
+  const Eigen::Isometry3d X = world->BoltFrame();
+  // The bearing face (the bolt frame's origin) on the plate's top face, the bolt upright and at rest.
+  EXPECT_NEAR((X.translation() - top).dot(z), 0.0, 3e-4);
+  EXPECT_GT(X.linear().col(2).dot(z), std::cos(1.0 * M_PI / 180.0));
+  EXPECT_LT((X.translation() - before).norm(), 1e-5);
+}
+
+TEST(PhysicsWorld, ClosedGripperHoldsTheBoltAgainstGravityForTwoSeconds) {
+  WorldSpec spec;
+  spec.robot = &Iiwa();
+  spec.geometry = &IiwaGeometry();
+  spec.gripper = GripperAtFlange();
+  const Eigen::VectorXd q0 = ScrewStart();
+  const Eigen::Isometry3d X_WT = ForwardKinematics(Iiwa(), q0) * TcpInFlange(spec.gripper->part);
+  spec.bolt = BoltInHole();
+  spec.bolt->free = true;
+  // The plate under the tool so that the resting head's centre is 2.5 mm below the pads' centre (the
+  // pads then end 0.5 mm above the plate): hole z = -tool z, head centre k/2 = 2 mm above the plate.
+  Eigen::Isometry3d X_WH = X_WT * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
+  X_WH.translation() -= X_WH.linear().col(2) * (0.002 + 0.0025);
+  spec.bolt->X_WH = X_WH;
+  auto world = BuildOrFail(spec);
+  ASSERT_TRUE(world);
+  world->ResetRobot(q0, 0.0);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(7);
+  world->CommandGripper(GripperCommand::kOpen);
+  for (int i = 0; i < 500; ++i) {  // the bolt falls onto the plate
+    world->SetJointTargets(q0, zero);
+    world->Step();
+  }
+  world->CommandGripper(GripperCommand::kClose);
+  for (int i = 0; i < 1000; ++i) {
+    world->SetJointTargets(q0, zero);
+    world->Step();
+  }
+  auto along_tool = [&] { return (world->BoltFrame().translation() - world->ToolFrame().translation()).dot(
+                              world->ToolFrame().linear().col(2)); };
+  const double held0 = along_tool();
+  // Lift the tool 20 mm in 1 s, then hold for 2 s.
+  Eigen::Isometry3d X_up = ForwardKinematics(Iiwa(), q0);
+  X_up.translation().z() += 0.02;
+  const Eigen::VectorXd q_up = SolvePose(X_up, q0);
+  for (int i = 1; i <= 3000; ++i) {
+    const double u = std::min(1.0, i / 1000.0);
+    world->SetJointTargets(q0 + u * (q_up - q0), i <= 1000 ? Eigen::VectorXd(q_up - q0) : zero);
+    world->Step();
+  }
+  const double lifted = (world->BoltFrame().translation() - X_WH.translation()).dot(X_WH.linear().col(2));
+  EXPECT_GT(lifted, 0.018) << "the bolt left the plate with the gripper";
+  EXPECT_LT(std::abs(along_tool() - held0), 5e-4) << "slid in the pads";
+  std::printf("bolt lifted %.6f m, slid %.3e m in the pads\n", lifted, along_tool() - held0);
+}
+
+TEST(PhysicsWorld, RobotTracksAJointTrajectoryWithinOneCentiradian) {
+  WorldSpec spec;
+  spec.robot = &Iiwa();
+  spec.geometry = &IiwaGeometry();
+  spec.gripper = GripperAtFlange();
+  auto world = BuildOrFail(spec);
+  ASSERT_TRUE(world);
+  // Every joint swings 0.3 rad about the screw start (joint 7 at 0, away from its limit) with a 4 s
+  // period (at most 0.47 rad/s, within every joint's limit), gripper attached; the stated bound is 0.01 rad.
+  Eigen::VectorXd q0 = ScrewStart();
+  q0[6] = 0.0;
+  world->ResetRobot(q0, 0.0);
+  double worst = 0.0;
+  const double w = 2.0 * M_PI / 4.0;
+  for (int i = 1; i <= 4000; ++i) {
+    const double t = i * 1e-3;
+    const Eigen::VectorXd q = q0 + Eigen::VectorXd::Constant(7, 0.3 * std::sin(w * t));
+    world->SetJointTargets(q, Eigen::VectorXd::Constant(7, 0.3 * w * std::cos(w * t)));
+    world->Step();
+    worst = std::max(worst, (world->joint_positions() - q).cwiseAbs().maxCoeff());
+  }
+  std::printf("max tracking error %.3e rad\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
+
 TEST(PhysicsWorld, BadSettingsAndPartsAreErrorsNamingTheField) {
   WorldSpec spec = BoltOnlySpec(0.05);
   spec.settings.time_step_s = 0.01;

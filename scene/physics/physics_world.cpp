@@ -183,6 +183,8 @@ struct PhysicsWorld::Impl {
   GripperCommand gripper_command{GripperCommand::kOpen};
 
   std::array<Eigen::Isometry3d, 2> bolt_X_JC;
+  // A free bolt's frame at its q = 0 pose.
+  Eigen::Isometry3d bolt_X_WB0{Eigen::Isometry3d::Identity()};
   double pending_bolt_torque{0.0};
   double time{0.0};
 
@@ -329,6 +331,7 @@ struct PhysicsWorld::Impl {
 
   std::string BuildRobot();
   std::string BuildBolt();
+  std::string BuildFreeBolt();
   void BuildObstacles();
 };
 
@@ -423,8 +426,40 @@ std::string PhysicsWorld::Impl::BuildRobot() {
   return {};
 }
 
+std::string PhysicsWorld::Impl::BuildFreeBolt() {
+  const BoltMount& mount = *spec.bolt;
+  const PartModel& part = mount.part;
+  // The plate: a static body at the hole frame.
+  std::vector<std::pair<btCollisionShape*, Eigen::Isometry3d>> plate, body;
+  for (const auto& c : part.links[0].collisions) plate.push_back({PartShape(c), c.X_LS});
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, Compound(plate, Eigen::Isometry3d::Identity()));
+  info.m_startWorldTransform = ToBt(mount.X_WH);
+  info.m_friction = spec.settings.friction;
+  info.m_restitution = spec.settings.restitution;
+  auto plate_body = std::make_unique<btRigidBody>(info);
+  plate_body->setUserIndex(AddInfo(Category::kPlate, part.links[0].name));
+  world->addRigidBody(plate_body.get(), kGroupPlate, kGroupArm | kGroupGripper | kGroupBolt);
+  statics.push_back(std::move(plate_body));
+  // The bolt: a floating-base multibody without links, its base frame the principal frame.
+  const PartLink& turn = part.links[2];
+  const Principal pt = PrincipalFrame(turn.inertia);
+  bolt = std::make_unique<btMultiBody>(0, pt.mass, ToBt(pt.moments), false, false);
+  bolt_X_JC = {Eigen::Isometry3d::Identity(), pt.X_JC};
+  bolt_X_WB0 = mount.X_WH * part.links[1].X_PL * turn.X_PL;
+  bolt->setBaseWorldTransform(ToBt(bolt_X_WB0 * pt.X_JC));
+  bolt->finalizeMultiDof();
+  world->addMultiBody(bolt.get());
+  Configure(bolt.get());
+  for (const auto& c : turn.collisions) body.push_back({PartShape(c), c.X_LS});
+  AddCollider(bolt.get(), -1, Compound(body, pt.X_JC), {Category::kBolt, turn.name}, kGroupBolt,
+              kGroupArm | kGroupGripper | kGroupObstacle | kGroupPlate);
+  UpdateTransforms(bolt.get());
+  return {};
+}
+
 std::string PhysicsWorld::Impl::BuildBolt() {
   const BoltMount& mount = *spec.bolt;
+  if (mount.free) return BuildFreeBolt();
   const PartModel& part = mount.part;
   bolt = std::make_unique<btMultiBody>(2, 0.0, btVector3(0, 0, 0), true, false);
   bolt->setBaseWorldTransform(ToBt(mount.X_WH));
@@ -717,13 +752,27 @@ double PhysicsWorld::finger_position_m() const {
   return impl_->finger_links[0] < 0 ? 0.0 : impl_->robot->getJointPos(impl_->finger_links[0]);
 }
 
-double PhysicsWorld::bolt_slide_m() const { return impl_->bolt ? impl_->bolt->getJointPos(0) : 0.0; }
-double PhysicsWorld::bolt_turn_rad() const { return impl_->bolt ? impl_->bolt->getJointPos(1) : 0.0; }
+bool PhysicsWorld::bolt_is_free() const { return impl_->spec.bolt && impl_->spec.bolt->free; }
+
+double PhysicsWorld::bolt_slide_m() const {
+  if (!impl_->bolt) return 0.0;
+  if (bolt_is_free()) {
+    const Eigen::Isometry3d X = BoltFrame();
+    return (X.translation() - impl_->bolt_X_WB0.translation()).dot(impl_->spec.bolt->X_WH.linear().col(2));
+  }
+  return impl_->bolt->getJointPos(0);
+}
+
+double PhysicsWorld::bolt_turn_rad() const {
+  return impl_->bolt && !bolt_is_free() ? impl_->bolt->getJointPos(1) : 0.0;
+}
+
 void PhysicsWorld::ApplyBoltTorque(double torque_nm) { impl_->pending_bolt_torque += torque_nm; }
 
 Eigen::Isometry3d PhysicsWorld::BoltFrame() const {
   const Impl& w = *impl_;
   if (!w.bolt) return Eigen::Isometry3d::Identity();
+  if (bolt_is_free()) return FromBt(w.bolt->getBaseWorldTransform()) * w.bolt_X_JC[1].inverse();
   return w.LinkFrame(w.bolt.get(), 1, w.bolt_X_JC[1]);
 }
 
@@ -741,7 +790,7 @@ StepContacts PhysicsWorld::Step() {
       w.finger_motors[static_cast<std::size_t>(k)]->setVelocityTarget(v, 1.0);
     }
   }
-  if (w.bolt && w.pending_bolt_torque != 0.0) w.bolt->addJointTorque(1, w.pending_bolt_torque);
+  if (w.bolt && w.pending_bolt_torque != 0.0 && !bolt_is_free()) w.bolt->addJointTorque(1, w.pending_bolt_torque);
   w.pending_bolt_torque = 0.0;
   w.world->stepSimulation(dt, 0, dt);
   w.time += dt;

@@ -86,6 +86,9 @@ struct BoltMount {
   double pitch_m{0.001};
   /** Friction torque of the thread (N m): a zero-velocity motor's torque bound on the turn joint. */
   double friction_torque_nm{0.05};
+  /** A loose bolt: no thread, the bolt a free body (6 degrees of freedom) starting at its q = 0 pose,
+   *  the plate a static body it can rest on (tests of dropping and holding it). */
+  bool free{false};
 };
 
 /** What to build. The pointers must outlive the world. */
@@ -168,9 +171,11 @@ class PhysicsWorld {
   /** Finger joint position of the first finger (m from fully open). */
   double finger_position_m() const;
 
-  /** The bolt's slide along the hole axis (m, decreasing as it goes in) and turn about it (rad). */
+  /** The bolt's slide along the hole axis (m, decreasing as it goes in) and turn about it (rad); for a
+   *  free bolt the slide is its frame's height above the q = 0 pose along the hole axis, the turn 0. */
   double bolt_slide_m() const;
   double bolt_turn_rad() const;
+  bool bolt_is_free() const;
   /** Adds a torque about the hole axis to the bolt for the next step only (tests, N m). */
   void ApplyBoltTorque(double torque_nm);
   /** World pose of the bolt link frame (its origin on the head's bearing face, z out of the hole). */
