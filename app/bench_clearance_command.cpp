@@ -26,15 +26,6 @@ struct Tally {
   double sum_min{0}, sum_elbow{0};
 };
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (item.empty()) throw std::invalid_argument("--solvers: empty solver name in '" + list + "'");
-    out.push_back(item);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -43,7 +34,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   if (args.obstacles_per_scene <= 0) throw std::invalid_argument("--obstacles-per-scene: expected a positive number");
   LoadOptions load;
   load.set = args.set;
-  load.solvers = SplitList(args.solvers);
+  load.solvers = SplitSolverLabels(args.solvers);
   ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
   if (plan.sweep) throw std::invalid_argument(args.scenario + ": bench clearance takes one scenario, not a sweep");
   Scenario& s = plan.runs.front();
@@ -73,6 +64,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   planner::MakeSolveStep()->Run(spec, &fixed_results, {});
 
   std::vector<Tally> tallies;
+  int short_placements = 0;  // obstacles that found no free place (RandomSceneOptions::max_draws)
   for (const auto& entry : spec.solvers) tallies.push_back({entry.label});
   std::mt19937_64 rng(args.seed);
   const std::vector<Obstacle> own = spec.scene->obstacles;
@@ -82,6 +74,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     std::vector<Obstacle> random = planner::DrawRandomObstacles(*spec.model, *base.geometry, base.path, spec.initial_joints,
                                                                 args.obstacles_per_scene, rng);
     scene_spec.scene->obstacles = own;
+    short_placements += args.obstacles_per_scene - static_cast<int>(random.size());
     scene_spec.scene->obstacles.insert(scene_spec.scene->obstacles.end(), random.begin(), random.end());
     // This scene's world; `q0: auto` searches in it, the solvers with a fixed q0 reuse their paths.
     planner::RunResults r;
@@ -99,7 +92,9 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     for (auto& t : tallies) {
       for (const auto& o : r.solvers) {
         if (o.label != t.label) continue;
-        t.free += o.clearance->collision_points == 0 ? 1 : 0;
+        // Free: every point solved, none colliding, and the move from the start free too.
+        const bool start_free = !o.start_motion || o.start_motion->status == MotionStatus::kFree;
+        t.free += o.clearance->collision_points == 0 && start_free && o.metrics.failures == 0 ? 1 : 0;
         t.sum_min += o.clearance->min_clearance_m;
         t.sum_elbow += o.clearance->min_elbow_clearance_m;
       }
@@ -109,6 +104,10 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
 
   std::printf("scenario %s (%s): %d random scenes of %d obstacle(s) around the task, seed %llu\n", s.name.c_str(),
               s.file.c_str(), args.scenes, args.obstacles_per_scene, args.seed);
+  if (short_placements > 0) {
+    std::printf("  (%d of %d random obstacles found no place clear of the task and were left out)\n", short_placements,
+                args.scenes * args.obstacles_per_scene);
+  }
   std::printf("  %-16s %20s %20s %26s\n", "solver", "collision_free_share", "mean_min_clear_mm", "mean_min_elbow_clear_mm");
   nlohmann::json solvers = nlohmann::json::array();
   for (const auto& t : tallies) {
@@ -131,9 +130,13 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     for (const auto& o : fixed_results.solvers) {
       for (const auto& p : o.solution.points) configurations.push_back(p.q);
     }
+    if (configurations.empty()) {
+      throw std::invalid_argument("--query-speed: no solver with a fixed q0 gives configurations to time");
+    }
+    const std::string load_average = LoadAverage();
     const QueryTimings t = TimeQueries(*spec.model, *base.geometry, ten, configurations);
     std::printf("query speed, %zu configurations against %zu obstacles (%s):\n", configurations.size(), ten.size(),
-                t.load.c_str());
+                load_average.c_str());
     for (const auto& row : t.rows) {
       std::printf("  %-44s median %9.2f us   p99 %9.2f us\n", row.name.c_str(), row.median_us, row.p99_us);
       speed[row.name] = {{"median_us", row.median_us}, {"p99_us", row.p99_us}};

@@ -13,6 +13,7 @@
 #include "app/atomic_file.h"
 #include "app/gnuplot_plots.h"
 #include "app/machine_info.h"
+#include "app/report.h"
 #include "app/run_results.h"
 #include "app/scenario_loader.h"
 #include "app/staged_directory.h"
@@ -28,16 +29,6 @@ constexpr const char* kDriftMeasuredAt =
     "the first point of every cycle: drift_per_cycle_rad[k-1] = ||q(k * points_per_cycle) - q(0)||_2, k = 1..cycles "
     "(the last at the closing point)";
 
-std::vector<std::string> SplitList(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (item.empty()) throw std::invalid_argument("--solvers: empty solver name in '" + list + "'");
-    out.push_back(item);
-  }
-  if (!list.empty() && out.empty()) throw std::invalid_argument("--solvers: no solver named");
-  return out;
-}
 
 std::string Describe(const Scenario& s, const planner::CartesianPath& p) {
   char buf[256];
@@ -115,10 +106,19 @@ void PrintClearanceTable(const planner::RunResults& results) {
       note = "point " + std::to_string(c.first_collision->point) + (c.first_collision->between ? " (between points)" : "") +
              ": " + c.first_collision->link + " / " + c.first_collision->obstacle;
     }
+    if (o.start_motion && o.start_motion->status == MotionStatus::kCollision) {
+      const auto [link, other] = CollidingPair(results, o.start_motion->at);
+      note += (note.empty() ? "" : "; ") + std::string("the move from the start collides: ") + link + " / " + other;
+    }
+    if (o.metrics.failures > 0) {
+      note += (note.empty() ? "" : "; ") + std::to_string(o.metrics.failures) + " unsolved point(s) kept the last joints";
+    }
     if (o.q0_search) {
       char buf[160];
       const auto& q = *o.q0_search;
-      if (q.improved) {
+      if (q.improved && !std::isfinite(q.baseline_min_clearance_m)) {
+        std::snprintf(buf, sizeof buf, "q0: auto, swivel %.1f deg (q0 = 0 gives no free path)", q.swivel_rad * 180 / M_PI);
+      } else if (q.improved) {
         std::snprintf(buf, sizeof buf, "q0: auto, swivel %.1f deg, +%.1f mm over q0 = 0", q.swivel_rad * 180 / M_PI,
                       1e3 * (q.min_clearance_m - q.baseline_min_clearance_m));
       } else {
@@ -220,7 +220,7 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
 int RunScenario(const RunArgs& args) {
   LoadOptions load;
   load.set = args.set;
-  load.solvers = SplitList(args.solvers);
+  load.solvers = SplitSolverLabels(args.solvers);
   load.simulate = args.simulate;
   const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
@@ -231,11 +231,13 @@ int RunScenario(const RunArgs& args) {
   std::vector<planner::RunResults> results;
   nlohmann::json sweep_runs = nlohmann::json::array();
   std::vector<fs::path> plot_dirs;
+  std::vector<fs::path> run_dirs;
   for (const Scenario& s : plan.runs) {
     results.push_back(Solve(s, show_progress));
     const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
     nlohmann::json metrics = WriteRun(s, results.back(), dir, machine);
     if (s.plots) plot_dirs.push_back(dir);
+    run_dirs.push_back(dir);
     if (plan.sweep) {
       sweep_runs.push_back({{"dir", s.run_name},
                             {"scenario", s.name},
@@ -259,6 +261,14 @@ int RunScenario(const RunArgs& args) {
       const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
       warnings.push_back(p.message + (p.ran ? where : ""));
       if (!p.ran) break;  // not installed: one warning is enough
+    }
+  }
+  // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
+  for (const auto& dir : run_dirs) {
+    try {
+      WriteReport(dir);
+    } catch (const std::exception& e) {
+      warnings.push_back(std::string("no report.html: ") + e.what());
     }
   }
   staged.Commit();

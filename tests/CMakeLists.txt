@@ -2,6 +2,7 @@
 # suite links once (CI's time goes to compiling, not to linking thirty copies of FCL and assimp), and
 # every test registered with CTest on its own so `ctest -j` runs them in parallel.
 include(GoogleTest)
+srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's screenshots
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES})
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
@@ -10,6 +11,9 @@ target_link_libraries(srsplan_tests PRIVATE srsplan_app_core srsplan_physics fcl
 target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
 srsplan_warnings(srsplan_tests)
+# The report's browser test decodes chromium's screenshots with libpng and keeps them in the build folder.
+target_link_libraries(srsplan_tests PRIVATE PNG::PNG)
+target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_outputs")
 # The CLI tests run the srsplan binary.
 add_dependencies(srsplan_tests srsplan)
 gtest_discover_tests(srsplan_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
