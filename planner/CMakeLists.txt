@@ -9,9 +9,10 @@ add_library(srsplan_planner
   scene_steps.cpp
   q0_search.cpp
   random_scene.cpp
+  simulation_step.cpp
 )
 add_library(srsplan::planner ALIAS srsplan_planner)
 target_compile_features(srsplan_planner PUBLIC cxx_std_17)
 target_include_directories(srsplan_planner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(srsplan_planner PUBLIC srsplan::ik srsplan::scene)
+target_link_libraries(srsplan_planner PUBLIC srsplan::ik srsplan::scene srsplan::physics)
 srsplan_warnings(srsplan_planner)

@@ -5,6 +5,7 @@
 
 #include "ik/srs_structure.h"
 #include "planner/reach_check.h"
+#include "planner/simulation_step.h"
 
 namespace srsplan::planner {
 namespace {
@@ -82,6 +83,7 @@ std::vector<std::unique_ptr<RunStep>> DefaultRunSteps() {
   steps.push_back(MakeQ0SearchStep());
   steps.push_back(MakeSolveStep());
   steps.push_back(MakeClearanceStep());
+  steps.push_back(MakeSimulationStep());
   return steps;
 }
 

@@ -16,8 +16,10 @@
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
 #include "planner/q0_search.h"
+#include "planner/simulation_spec.h"
 #include "scene/collision_world.h"
 #include "scene/obstacle.h"
+#include "scene/physics/screw_simulation.h"
 #include "scene/robot_geometry.h"
 #include "scene/trajectory_clearance.h"
 
@@ -73,6 +75,8 @@ struct RunSpec {
   double srs_tolerance_m{1e-4};
   /** Obstacles: when set, the start is checked, `q0: auto` resolved and every path's clearance measured. */
   std::optional<SceneSpec> scene;
+  /** When set, every solver's trajectory is played in the physics world (screw tasks, issue 11). */
+  std::optional<SimulationSpec> simulate;
 };
 
 /** One solver's outcome: its label, the registered name of the solver that ran, its answers, their
@@ -89,6 +93,8 @@ struct SolverOutcome {
   std::optional<MotionCheckResult> start_motion;
   /** With `q0: auto`: what the search chose. */
   std::optional<Q0SearchResult> q0_search;
+  /** The physics check of the solution (the simulate step, issue 11); unset when not simulated. */
+  std::optional<physics::ScrewSimulationResult> simulation;
 };
 
 /** What a run produced. */

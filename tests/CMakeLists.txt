@@ -6,7 +6,8 @@ srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's sc
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES})
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
-target_link_libraries(srsplan_tests PRIVATE srsplan_app_core fcl GTest::gtest_main GTest::gmock)
+# The physics tests drive the Bullet world through its library (no Bullet type in a test).
+target_link_libraries(srsplan_tests PRIVATE srsplan_app_core srsplan_physics fcl GTest::gtest_main GTest::gmock)
 target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
 srsplan_warnings(srsplan_tests)
