@@ -54,6 +54,7 @@ endfunction()
 add_subdirectory(ik)
 add_subdirectory(scene)
 add_subdirectory(planner)
+add_subdirectory(planner/constrained)
 add_subdirectory(bench)
 add_subdirectory(app)
 

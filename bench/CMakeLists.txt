@@ -5,6 +5,17 @@ target_compile_features(srsplan_bench PUBLIC cxx_std_17)
 target_link_libraries(srsplan_bench PUBLIC srsplan::ik PRIVATE srsplan::planner)
 srsplan_warnings(srsplan_bench)
 
+# The constrained planning experiment (srsplan_plan_benchmark and `srsplan bench plan`).
+add_library(srsplan_plan_bench plan_benchmark.cpp)
+add_library(srsplan::plan_bench ALIAS srsplan_plan_bench)
+target_compile_features(srsplan_plan_bench PUBLIC cxx_std_17)
+target_link_libraries(srsplan_plan_bench PUBLIC srsplan::constrained srsplan::planner)
+srsplan_warnings(srsplan_plan_bench)
+add_executable(srsplan_plan_benchmark plan_benchmark_main.cpp)
+target_link_libraries(srsplan_plan_benchmark PRIVATE srsplan::plan_bench)
+target_compile_definitions(srsplan_plan_benchmark PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+srsplan_warnings(srsplan_plan_benchmark)
+
 if(SRSPLAN_BUILD_BENCHMARKS)
   srsplan_require(benchmark libbenchmark-dev)
   add_executable(srsplan_micro_benchmarks micro_benchmarks.cpp)

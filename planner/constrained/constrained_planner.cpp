@@ -1,0 +1,438 @@
+// The OMPL adapter of the constrained planner: OMPL's types stay in this file.
+#include "planner/constrained/constrained_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/Constraint.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace srsplan::planner {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+struct ProjectionTable {
+  Projection projection;
+  const char* name;
+};
+constexpr ProjectionTable kProjections[] = {
+    {Projection::kSrs, "srs"},
+    {Projection::kNewton, "newton"},
+    {Projection::kNewtonTight, "newton_tight"},
+    {Projection::kAtlas, "atlas"},
+    {Projection::kTangentBundle, "tangent_bundle"},
+};
+
+Eigen::Map<Eigen::VectorXd>& Vec(ob::State* s) { return *s->as<ob::ConstrainedStateSpace::StateType>(); }
+const Eigen::Map<Eigen::VectorXd>& Vec(const ob::State* s) { return *s->as<ob::ConstrainedStateSpace::StateType>(); }
+
+// The tool constraint as OMPL sees it: F and its analytic Jacobian, and project() either the SRS
+// projection or OMPL's own Newton (the base class, unchanged), both timed.
+class OmplToolConstraint : public ob::Constraint {
+ public:
+  OmplToolConstraint(const ToolConstraintFunction& f, const SrsProjection* srs, double tolerance, ProjectionStats* stats,
+                     int max_timed)
+      : ob::Constraint(static_cast<unsigned>(f.model().num_joints()), static_cast<unsigned>(f.rows()), tolerance),
+        f_(f), srs_(srs), stats_(stats), max_timed_(max_timed) {
+    if (srs_) ws_ = srs_->MakeWorkspace();
+    stats_->call_us.reserve(static_cast<std::size_t>(std::min(max_timed_, 1 << 16)));
+  }
+
+  void function(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const override {
+    f_.Evaluate(x, out);
+  }
+  void jacobian(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> out) const override {
+    f_.EvaluateJacobian(x, out, &scratch_);
+  }
+  bool project(Eigen::Ref<Eigen::VectorXd> x) const override {
+    const auto t0 = Clock::now();
+    const bool ok = srs_ ? srs_->Project(x, ws_) == ProjectionStatus::kProjected : ob::Constraint::project(x);
+    const double s = Seconds(t0, Clock::now());
+    ++stats_->calls;
+    stats_->total_s += s;
+    if (stats_->calls <= max_timed_) stats_->call_us.push_back(s * 1e6);
+    if (ok) {
+      ++stats_->successes;
+      if (f_.OnHeldBranch(x)) ++stats_->on_held_branch;
+    }
+    return ok;
+  }
+
+ private:
+  const ToolConstraintFunction& f_;
+  const SrsProjection* srs_;
+  ProjectionStats* stats_;
+  int max_timed_;
+  mutable SrsProjection::Workspace ws_;
+  mutable Jacobian scratch_;
+};
+
+// Samples straight onto the manifold with the SRS IK (SrsProjection::Sample); near and Gaussian samples
+// perturb the joints and project them back. Installed on the ambient joint space: ProjectedStateSpace's
+// allocStateSampler wraps the ambient space's sampler in its ProjectedStateSampler (which then calls
+// project() once more, a no-op on the manifold), so the states seen here are the ambient space's.
+class SrsStateSampler : public ob::StateSampler {
+ public:
+  SrsStateSampler(const ob::StateSpace* space, const SrsProjection& projection, const ToolRegion& region,
+                  const Eigen::VectorXd& fallback, ProjectionStats* stats)
+      : ob::StateSampler(space), projection_(projection), region_(region), stats_(stats),
+        gen_(static_cast<std::uint64_t>(rng_.uniformInt(1, INT_MAX))), ws_(projection.MakeWorkspace()),
+        q_(fallback), last_(fallback) {}
+
+  void sampleUniform(ob::State* state) override {
+    int attempts = 0;
+    if (projection_.Sample(region_, gen_, q_, ws_, &attempts)) last_ = q_;
+    ++stats_->samples;
+    stats_->sample_attempts += attempts;
+    Values(state) = last_;
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    Perturbed(state, near, distance, false);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override {
+    Perturbed(state, mean, stdDev, true);
+  }
+
+ private:
+  Eigen::Map<Eigen::VectorXd> Values(ob::State* s) const {
+    return {s->as<ob::RealVectorStateSpace::StateType>()->values, static_cast<Eigen::Index>(q_.size())};
+  }
+  Eigen::Map<const Eigen::VectorXd> Values(const ob::State* s) const {
+    return {s->as<ob::RealVectorStateSpace::StateType>()->values, static_cast<Eigen::Index>(q_.size())};
+  }
+  void Perturbed(ob::State* state, const ob::State* centre, double size, bool gaussian) {
+    const Eigen::Map<const Eigen::VectorXd> c = Values(centre);
+    const RobotModel& model = projection_.constraint().model();
+    for (int k = 0; k < 10; ++k) {
+      for (int i = 0; i < c.size(); ++i) {
+        const double d = gaussian ? std::normal_distribution<double>(0.0, size)(gen_)
+                                  : std::uniform_real_distribution<double>(-size, size)(gen_);
+        q_[i] = std::clamp(c[i] + d, model.joint(i).lower_rad, model.joint(i).upper_rad);
+      }
+      if (projection_.Project(q_, ws_) == ProjectionStatus::kProjected) {
+        Values(state) = q_;
+        return;
+      }
+    }
+    Values(state) = c;
+  }
+
+  const SrsProjection& projection_;
+  ToolRegion region_;
+  ProjectionStats* stats_;
+  std::mt19937_64 gen_;
+  SrsProjection::Workspace ws_;
+  Eigen::VectorXd q_, last_;
+};
+
+struct Validity {
+  const RobotModel& model;
+  const CollisionWorld* world;
+  double margin;
+  std::unique_ptr<CollisionWorld::Workspace> ws;
+  ClearanceResult result;
+
+  Validity(const RobotModel& m, const CollisionWorld* w, double margin_m)
+      : model(m), world(w), margin(margin_m), ws(w ? w->MakeWorkspace() : nullptr) {}
+
+  // Fills result (when there is a world) and says whether q is valid.
+  bool Check(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    if (!q.allFinite() || !model.WithinLimits(q)) return false;
+    if (!world) return true;
+    world->Evaluate(q, *ws, &result);
+    if (result.status != ClearanceStatus::kOk || result.collision) return false;
+    return !(margin > 0.0) || result.min_clearance_m > margin;
+  }
+};
+
+class OmplValidityChecker : public ob::StateValidityChecker {
+ public:
+  OmplValidityChecker(const ob::SpaceInformationPtr& si, Validity* validity)
+      : ob::StateValidityChecker(si), validity_(validity) {}
+  bool isValid(const ob::State* state) const override { return validity_->Check(Vec(state)); }
+
+ private:
+  Validity* validity_;
+};
+
+ob::PlannerPtr MakePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
+  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
+  if (name == "PRM") return std::make_shared<og::PRM>(si);
+  return nullptr;
+}
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// OMPL's console quiet for the duration of a plan (setSeed reports an error on every reseed).
+class QuietOmpl {
+ public:
+  QuietOmpl() : level_(ompl::msg::getLogLevel()) { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
+  ~QuietOmpl() { ompl::msg::setLogLevel(level_); }
+
+ private:
+  ompl::msg::LogLevel level_;
+};
+
+}  // namespace
+
+const char* to_string(Projection projection) {
+  for (const auto& p : kProjections) {
+    if (p.projection == projection) return p.name;
+  }
+  return "unknown";
+}
+
+std::optional<Projection> ParseProjection(const std::string& name) {
+  for (const auto& p : kProjections) {
+    if (name == p.name) return p.projection;
+  }
+  return std::nullopt;
+}
+
+const std::vector<Projection>& AllProjections() {
+  static const std::vector<Projection> all = [] {
+    std::vector<Projection> v;
+    for (const auto& p : kProjections) v.push_back(p.projection);
+    return v;
+  }();
+  return all;
+}
+
+const std::vector<std::string>& ConstrainedPlannerNames() {
+  static const std::vector<std::string> names = {"RRTConnect", "BiTRRT", "KPIECE1", "PRM"};
+  return names;
+}
+
+double OmplDefaultProjectionTolerance() { return ompl::magic::CONSTRAINT_PROJECTION_TOLERANCE; }
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kNotSolved: return "not_solved";
+    case PlanStatus::kInvalidPath: return "invalid_path";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+ConstrainedPlanner::ConstrainedPlanner(const RobotModel& model, const CollisionWorld* world)
+    : model_(model), world_(world) {
+  SrsSolver check(model_);  // throws ModelError for a model that is not an SRS arm
+  (void)check;
+}
+
+bool ConstrainedPlanner::IsValid(const Eigen::Ref<const Eigen::VectorXd>& q, double clearance_margin_m) const {
+  Validity v(model_, world_, clearance_margin_m);
+  return v.Check(q);
+}
+
+PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
+  const auto t_begin = Clock::now();
+  PlanResult out;
+  const int n = model_.num_joints();
+  if (auto bad = ValidateToolConstraint(request.constraint)) {
+    out.message = *bad;
+    return out;
+  }
+  if (request.start.size() != n || request.goal.size() != n) {
+    out.message = "start and goal need " + std::to_string(n) + " joints";
+    return out;
+  }
+  if (std::find(ConstrainedPlannerNames().begin(), ConstrainedPlannerNames().end(), request.planner) ==
+      ConstrainedPlannerNames().end()) {
+    out.message = "planner: unknown planner '" + request.planner + "'";
+    return out;
+  }
+  const ToolConstraintFunction f(model_, request.constraint);
+  const double tolerance = request.constraint.tolerance;
+  Validity validity(model_, world_, request.clearance_margin_m);
+  auto check_end = [&](const Eigen::VectorXd& q, const char* which, PlanStatus status) {
+    const double v = f.Violation(q);
+    if (!(v <= tolerance)) {
+      out.status = status;
+      out.message = std::string(which) + ": violates the constraint, |F| = " + std::to_string(v) + " > tolerance " +
+                    std::to_string(tolerance);
+      return false;
+    }
+    if (!validity.Check(q)) {
+      out.status = status;
+      out.message = std::string(which) + (model_.WithinLimits(q) ? ": in collision or inside the clearance margin"
+                                                                 : ": outside the joint limits");
+      return false;
+    }
+    return true;
+  };
+  if (!check_end(request.start, "start", PlanStatus::kInvalidStart)) return out;
+  if (!check_end(request.goal, "goal", PlanStatus::kInvalidGoal)) return out;
+
+  const QuietOmpl quiet;
+  ompl::RNG::setSeed(request.seed == 0 ? 1u : request.seed);
+
+  std::unique_ptr<SrsProjection> srs;
+  if (request.projection == Projection::kSrs) srs = std::make_unique<SrsProjection>(model_, f, request.srs);
+  const double ompl_tolerance = request.projection == Projection::kNewton ? OmplDefaultProjectionTolerance() : tolerance;
+  auto constraint = std::make_shared<OmplToolConstraint>(f, srs.get(), ompl_tolerance, &out.projection,
+                                                         request.max_timed_calls);
+
+  auto ambient = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = model_.joint(i);
+    bounds.setLow(static_cast<unsigned>(i), std::isfinite(j.lower_rad) ? j.lower_rad : -M_PI);
+    bounds.setHigh(static_cast<unsigned>(i), std::isfinite(j.upper_rad) ? j.upper_rad : M_PI);
+  }
+  ambient->setBounds(bounds);
+
+  std::shared_ptr<ob::ConstrainedStateSpace> css;
+  ob::SpaceInformationPtr si;
+  switch (request.projection) {
+    case Projection::kSrs:
+    case Projection::kNewton:
+    case Projection::kNewtonTight:
+      css = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
+      si = std::make_shared<ob::ConstrainedSpaceInformation>(css);
+      break;
+    case Projection::kAtlas:
+      css = std::make_shared<ob::AtlasStateSpace>(ambient, constraint);
+      si = std::make_shared<ob::ConstrainedSpaceInformation>(css);
+      break;
+    case Projection::kTangentBundle:
+      css = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
+      si = std::make_shared<ob::TangentBundleSpaceInformation>(css);
+      break;
+  }
+  if (srs) {
+    const ToolRegion region = request.sample_region.value_or(srs->DefaultRegion());
+    const SrsProjection* p = srs.get();
+    ProjectionStats* stats = &out.projection;
+    const Eigen::VectorXd fallback = request.start;
+    ambient->setStateSamplerAllocator([p, region, fallback, stats](const ob::StateSpace* space) -> ob::StateSamplerPtr {
+      return std::make_shared<SrsStateSampler>(space, *p, region, fallback, stats);
+    });
+  }
+
+  og::SimpleSetup ss(si);
+  ss.setStateValidityChecker(std::make_shared<OmplValidityChecker>(si, &validity));
+  ob::ScopedState<> start(css), goal(css);
+  Vec(start.get()) = request.start;
+  Vec(goal.get()) = request.goal;
+  if (request.projection == Projection::kAtlas || request.projection == Projection::kTangentBundle) {
+    auto* atlas = css->as<ob::AtlasStateSpace>();
+    atlas->anchorChart(start.get());
+    atlas->anchorChart(goal.get());
+  }
+  ss.setStartAndGoalStates(start, goal);
+  ob::PlannerPtr planner = MakePlanner(request.planner, si);
+  if (request.planner == "PRM") {
+    // PRM keeps growing its roadmap until the objective is met: any path meets an infinite threshold.
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+    ss.setOptimizationObjective(objective);
+  }
+  ss.setPlanner(planner);
+  ss.setup();
+  const auto t_setup = Clock::now();
+  out.timings.setup_s = Seconds(t_begin, t_setup);
+
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.time_limit_s);
+  if (request.max_iterations) {
+    auto count = std::make_shared<long>(0);
+    const long cap = *request.max_iterations;
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([count, cap] {
+                                              return ++*count > cap;
+                                            }));
+  }
+  const ob::PlannerStatus status = ss.solve(ptc);
+  const auto t_plan = Clock::now();
+  out.timings.planning_s = Seconds(t_setup, t_plan);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
+    out.status = PlanStatus::kNotSolved;
+    out.message = std::string("the planner ended with ") + status.asString();
+    out.timings.total_s = Seconds(t_begin, Clock::now());
+    return out;
+  }
+
+  og::PathGeometric path = ss.getSolutionPath();
+  out.raw_states = static_cast<int>(path.getStateCount());
+  if (request.simplify) {
+    og::PathSimplifier simplifier(si);
+    simplifier.simplifyMax(path);
+  }
+  out.simplified_states = static_cast<int>(path.getStateCount());
+  const auto t_simplify = Clock::now();
+  out.timings.simplify_s = Seconds(t_plan, t_simplify);
+
+  path.interpolate();
+  out.path.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.path.emplace_back(Vec(path.getState(i)));
+
+  // Re-check every interpolated state: validity, |F| and clearance; and the path's figures.
+  SrsSolver swivel(model_);
+  out.min_clearance_m = std::numeric_limits<double>::infinity();
+  bool all_valid = true;
+  std::string first_bad;
+  double previous_swivel = 0.0;
+  Eigen::Vector3d previous_tool = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < out.path.size(); ++i) {
+    const Eigen::VectorXd& q = out.path[i];
+    const double v = f.Violation(q);
+    out.max_violation = std::max(out.max_violation, v);
+    const bool valid = validity.Check(q);
+    if (world_ && validity.result.status == ClearanceStatus::kOk) {
+      out.min_clearance_m = std::min(out.min_clearance_m, validity.result.min_clearance_m);
+    }
+    if ((!valid || !(v <= ompl_tolerance)) && all_valid) {
+      all_valid = false;
+      first_bad = "state " + std::to_string(i) + (valid ? ": |F| = " + std::to_string(v) : std::string(": not valid"));
+    }
+    const double s = swivel.SwivelAngle(q);
+    const Eigen::Vector3d p = f.ToolPose(q).translation();
+    if (i > 0) {
+      const Eigen::VectorXd dq = q - out.path[i - 1];
+      out.joint_length_rad += dq.norm();
+      out.max_joint_step_rad = std::max(out.max_joint_step_rad, dq.cwiseAbs().maxCoeff());
+      out.tool_length_m += (p - previous_tool).norm();
+      out.elbow_travel_rad += std::abs(WrapAngle(s - previous_swivel));
+    }
+    previous_swivel = s;
+    previous_tool = p;
+  }
+  const auto t_end = Clock::now();
+  out.timings.interpolate_s = Seconds(t_simplify, t_end);
+  out.timings.total_s = Seconds(t_begin, t_end);
+  if (!all_valid) {
+    out.status = PlanStatus::kInvalidPath;
+    out.message = "the interpolated path fails the re-check at " + first_bad;
+    return out;
+  }
+  out.status = PlanStatus::kSolved;
+  return out;
+}
+
+}  // namespace srsplan::planner
