@@ -1,0 +1,155 @@
+// The constrained planner on the case (tool held pointing down, a wall between start and goal):
+// a seeded plan is found and every interpolated state is re-checked here by an independent DH model and
+// the scene's collision world; the same seed gives the same bits; bad requests are refused by name.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "bench/plan_benchmark.h"
+#include "planner/constrained/constrained_planner.h"
+#include "scene/collision_world.h"
+#include "scene/robot_geometry.h"
+#include "test_support.h"
+
+namespace srsplan::planner {
+namespace {
+
+using srsplan::testing::Iiwa;
+using srsplan::testing::IiwaDhForwardKinematics;
+
+struct World {
+  bench::PlanCase plan_case = bench::WallCase(Iiwa());
+  RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
+  CollisionWorld world{Iiwa(), geometry, plan_case.obstacles};
+};
+const World& TheWorld() {
+  static const World w;
+  return w;
+}
+
+PlanRequest Request(Projection projection, std::uint32_t seed) {
+  const auto& c = TheWorld().plan_case;
+  PlanRequest r;
+  r.constraint = c.constraint;
+  r.start = c.start;
+  r.goal = c.goal;
+  r.projection = projection;
+  r.seed = seed;
+  r.time_limit_s = 120.0;  // a generous end only; the verdicts below do not depend on speed
+  return r;
+}
+
+TEST(ConstrainedPlanner, TheWallCaseStartsAndEndsOnTheManifoldOnBothSidesOfTheWall) {
+  const auto& c = TheWorld().plan_case;
+  for (const Eigen::VectorXd* q : {&c.start, &c.goal}) {
+    const Eigen::Isometry3d X = IiwaDhForwardKinematics(*q);
+    EXPECT_NEAR(X.linear().col(2).z(), -1.0, 1e-9);
+  }
+  EXPECT_LT(IiwaDhForwardKinematics(c.start).translation().y(), -0.4);
+  EXPECT_GT(IiwaDhForwardKinematics(c.goal).translation().y(), 0.4);
+  // The straight joint-space segment between them runs into the wall (the direct route is blocked).
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  bool blocked = false;
+  for (int k = 0; k <= 100; ++k) blocked |= !planner.IsValid(c.start + (c.goal - c.start) * (k / 100.0), 0.0);
+  EXPECT_TRUE(blocked);
+}
+
+TEST(ConstrainedPlanner, SrsPlanAroundTheWallIsValidAtEveryInterpolatedState) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  const PlanResult result = planner.Plan(Request(Projection::kSrs, 1));
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.message;
+  ASSERT_GE(result.path.size(), 2u);
+  EXPECT_EQ(result.path.front(), TheWorld().plan_case.start);
+  EXPECT_EQ(result.path.back(), TheWorld().plan_case.goal);
+  auto ws = TheWorld().world.MakeWorkspace();
+  ClearanceResult clearance;
+  double crossed_wall_top = 0.0;
+  for (std::size_t i = 0; i < result.path.size(); ++i) {
+    const Eigen::VectorXd& q = result.path[i];
+    SCOPED_TRACE("state " + std::to_string(i));
+    // Held pointing down (the DH model, not the planner's FK), within the joint limits, collision-free.
+    const Eigen::Isometry3d X = IiwaDhForwardKinematics(q);
+    EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-6);
+    EXPECT_TRUE(Iiwa().WithinLimits(q));
+    TheWorld().world.Evaluate(q, *ws, &clearance);
+    EXPECT_FALSE(clearance.collision);
+    if (std::abs(X.translation().y()) < 0.05) crossed_wall_top = std::max(crossed_wall_top, X.translation().z());
+    if (i > 0) {
+      EXPECT_LT((q - result.path[i - 1]).cwiseAbs().maxCoeff(), 0.2);
+    }
+  }
+  EXPECT_LE(result.max_violation, 1e-6);
+  EXPECT_GT(result.min_clearance_m, 0.0);
+  // The tool passes the wall's plane above its top (0.6 m).
+  EXPECT_GT(crossed_wall_top, 0.6);
+}
+
+TEST(ConstrainedPlanner, TheSameSeedGivesTheSamePathBits) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  for (Projection p : {Projection::kSrs, Projection::kNewton}) {
+    const PlanResult a = planner.Plan(Request(p, 2));
+    const PlanResult b = planner.Plan(Request(p, 2));
+    ASSERT_EQ(a.status, PlanStatus::kSolved) << to_string(p) << ": " << a.message;
+    ASSERT_EQ(b.status, PlanStatus::kSolved) << to_string(p) << ": " << b.message;
+    ASSERT_EQ(a.path.size(), b.path.size()) << to_string(p);
+    for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << to_string(p) << " state " << i;
+    EXPECT_EQ(a.projection.calls, b.projection.calls) << to_string(p);
+  }
+}
+
+TEST(ConstrainedPlanner, BadRequestsAreRefusedByName) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  PlanRequest r = Request(Projection::kSrs, 1);
+  r.planner = "RRTStar";
+  PlanResult res = planner.Plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kInvalidInput);
+  EXPECT_EQ(res.message, "planner: unknown planner 'RRTStar'");
+
+  r = Request(Projection::kSrs, 1);
+  r.start[5] += 0.2;  // tilts the tool off vertical
+  res = planner.Plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(res.message.rfind("start: violates the constraint", 0), 0u) << res.message;
+
+  r = Request(Projection::kSrs, 1);
+  r.goal[3] = 3.0;  // beyond joint 4's limit
+  res = planner.Plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kInvalidGoal);
+
+  r = Request(Projection::kSrs, 1);
+  r.constraint.axis_B.reset();
+  res = planner.Plan(r);
+  EXPECT_EQ(res.status, PlanStatus::kInvalidInput);
+  EXPECT_EQ(res.message, "constraint: expected at least one of axis, orientation, plane, line");
+}
+
+TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
+  // Without the wall every combination is a short query; each returned path is re-checked.
+  const bench::PlanCase free_case = bench::WallCase(Iiwa(), false);
+  const ConstrainedPlanner planner(Iiwa(), nullptr);
+  for (Projection p : AllProjections()) {
+    for (const std::string& name : ConstrainedPlannerNames()) {
+      PlanRequest r;
+      r.constraint = free_case.constraint;
+      r.start = free_case.start;
+      r.goal = free_case.goal;
+      r.projection = p;
+      r.planner = name;
+      r.seed = 3;
+      r.time_limit_s = 30.0;
+      const PlanResult res = planner.Plan(r);
+      SCOPED_TRACE(std::string(to_string(p)) + " " + name + ": " + to_string(res.status) + " " + res.message);
+      EXPECT_NE(res.status, PlanStatus::kInvalidPath);
+      EXPECT_NE(res.status, PlanStatus::kInvalidInput);
+      if (!res.solved()) continue;
+      const double tol = p == Projection::kNewton ? OmplDefaultProjectionTolerance() : r.constraint.tolerance;
+      for (const auto& q : res.path) {
+        EXPECT_LT((IiwaDhForwardKinematics(q).linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1.5 * tol);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace srsplan::planner
