@@ -147,6 +147,25 @@ class SrsStateSampler : public ob::StateSampler {
   Eigen::VectorXd q_, last_;
 };
 
+// ProjectedStateSpace for the SRS projection. ConstrainedStateSpace::interpolate returns `from` when the
+// geodesic fails (a projection refused to jump), and BiTRRT's connectTrees then extends by a zero-length
+// motion forever (OMPL 1.5.2). Here a failed interpolation gives a state of NaNs instead, which no motion
+// check or validity check accepts, so the planners see a failed extension. Motions the planner validated
+// interpolate as before (the projection is deterministic, the same geodesic succeeds again).
+class SrsProjectedStateSpace : public ob::ProjectedStateSpace {
+ public:
+  using ob::ProjectedStateSpace::ProjectedStateSpace;
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+    std::vector<ob::State*> geodesic;
+    if (discreteGeodesic(from, to, true, &geodesic)) {
+      copyState(state, geodesicInterpolate(geodesic, t));
+    } else {
+      Vec(state).setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    for (ob::State* g : geodesic) freeState(g);
+  }
+};
+
 struct Validity {
   const RobotModel& model;
   const CollisionWorld* world;
@@ -313,6 +332,9 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   ob::SpaceInformationPtr si;
   switch (request.projection) {
     case Projection::kSrs:
+      css = std::make_shared<SrsProjectedStateSpace>(ambient, constraint);
+      si = std::make_shared<ob::ConstrainedSpaceInformation>(css);
+      break;
     case Projection::kNewton:
     case Projection::kNewtonTight:
       css = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
