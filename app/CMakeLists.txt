@@ -12,10 +12,12 @@ add_library(srsplan_app_core STATIC
   gnuplot_plots.cpp
   run_command.cpp
   model_command.cpp
+  plan_command.cpp
 )
 target_compile_features(srsplan_app_core PUBLIC cxx_std_17)
 target_include_directories(srsplan_app_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(srsplan_app_core PUBLIC srsplan::ik srsplan::scene srsplan::planner srsplan::bench
+# plan_bench (OMPL) first: OMPL is linked before orocos-kdl.
+target_link_libraries(srsplan_app_core PUBLIC srsplan::plan_bench srsplan::ik srsplan::scene srsplan::planner srsplan::bench
                                               nlohmann_json::nlohmann_json CLI11::CLI11
                                        PRIVATE yaml-cpp)
 target_compile_definitions(srsplan_app_core PUBLIC SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

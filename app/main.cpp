@@ -9,6 +9,7 @@
 #include "app/bench_clearance_command.h"
 #include "app/bench_ik_command.h"
 #include "app/model_command.h"
+#include "app/plan_command.h"
 #include "app/run_command.h"
 #include "app/scenario_loader.h"
 #include "ik/solver_registry.h"
@@ -78,6 +79,18 @@ int main(int argc, char** argv) {
                                 "Also time the clearance queries per configuration (10 random obstacles)");
   bench_clearance_cmd->add_flag("--quiet", bench_clearance.quiet, "No progress display");
 
+  srsplan::app::BenchPlanArgs bench_plan;
+  CLI::App* bench_plan_cmd = bench->add_subcommand(
+      "plan", "Every projection x planner on a plan scenario, N seeded runs each (success, times, |F|)");
+  bench_plan_cmd->add_option("scenario", bench_plan.scenario, "Scenario file with task kind plan")->required();
+  bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->check(CLI::PositiveNumber)->capture_default_str();
+  bench_plan_cmd->add_option("--rrtconnect-runs", bench_plan.rrtconnect_runs, "RRTConnect's runs (default: --runs)");
+  bench_plan_cmd->add_option("--projections", bench_plan.projections, "Comma-separated projections (default: all)");
+  bench_plan_cmd->add_option("--planners", bench_plan.planners, "Comma-separated OMPL planners (default: all)");
+  bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s, "Time limit per run in s (default: the scenario's)");
+  bench_plan_cmd->add_option("--json", bench_plan.json_path, "Also write the figures as JSON to this file");
+  bench_plan_cmd->add_flag("--quiet", bench_plan.quiet, "No progress display");
+
   srsplan::app::RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Solve a scenario file's repetitive path with every solver");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; see scenarios/)")->required();
@@ -112,6 +125,7 @@ int main(int argc, char** argv) {
   try {
     if (bench_ik_cmd->parsed()) return srsplan::app::RunBenchIk(bench_ik);
     if (bench_clearance_cmd->parsed()) return srsplan::app::RunBenchClearance(bench_clearance);
+    if (bench_plan_cmd->parsed()) return srsplan::app::RunBenchPlan(bench_plan);
     if (run_cmd->parsed()) return srsplan::app::RunScenario(run);
     if (model_cmd->parsed()) return srsplan::app::RunModel(model);
     if (reference_cmd->parsed()) {

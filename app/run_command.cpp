@@ -1,4 +1,5 @@
 #include "app/run_command.h"
+#include "app/plan_command.h"
 
 #include <cmath>
 #include <cstdio>
@@ -191,6 +192,10 @@ int RunScenario(const RunArgs& args) {
   load.set = args.set;
   load.solvers = SplitList(args.solvers);
   const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
+  if (!plan.sweep && plan.runs.front().plan) return RunPlanScenario(plan.runs.front(), args);
+  for (const Scenario& s : plan.runs) {
+    if (s.plan) throw ScenarioError(s.file + ": task.kind: a sweep cannot run plan scenarios");
+  }
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
   StagedDirectory staged(out, args.force);
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/robot_args.h"
 #include "app/scenario_error.h"
 #include "ik/robot_model.h"
+#include "planner/constrained/plan_task.h"
 #include "planner/run_pipeline.h"
 
 namespace srsplan::app {
@@ -36,6 +38,9 @@ struct Scenario {
   /** The loaded robot; its address is stable (spec.model points at it). */
   std::unique_ptr<const RobotModel> model;
   planner::RunSpec spec;
+  /** Set for `task: {kind: plan}`: a constrained planning query (spec's task, solvers unused; spec's
+   *  initial joints and scene still hold the start and the obstacles). */
+  std::optional<planner::PlanTaskSpec> plan;
   bool plots{true};
 };
 

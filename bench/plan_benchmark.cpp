@@ -7,18 +7,18 @@
 #include <stdexcept>
 
 #include "planner/constrained/srs_projection.h"
-#include "planner/statistics.h"
+#include "ik/statistics.h"
 
 namespace srsplan::bench {
 namespace {
 
 double Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return planner::Percentile(v, 0.5);
+  return Percentile(v, 0.5);
 }
 double Quantile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
-  return planner::Percentile(v, p);
+  return Percentile(v, p);
 }
 double Mean(const std::vector<double>& v) {
   double s = 0;

@@ -6,6 +6,7 @@ add_library(srsplan_constrained
   tool_constraint.cpp
   srs_projection.cpp
   constrained_planner.cpp
+  plan_task.cpp
 )
 add_library(srsplan::constrained ALIAS srsplan_constrained)
 target_compile_features(srsplan_constrained PUBLIC cxx_std_17)
