@@ -59,9 +59,11 @@ planner::PlanTaskSpec ResolvedTask(const Scenario& s) {
 // A refused start or goal as the file's error.
 void ThrowIfBadEnds(const Scenario& s, const planner::PlanResult& r) {
   const std::string goal_field = s.plan->goal_pose ? "task.goal_pose" : "task.goal_joints";
-  if (r.status == planner::PlanStatus::kInvalidStart) throw ScenarioError(s.file + ": initial_joints: " + r.message);
+  // The planner's "start: ..." / "goal: ..." -> the field's name instead of the word.
+  if (r.status == planner::PlanStatus::kInvalidStart) {
+    throw ScenarioError(s.file + ": initial_joints" + r.message.substr(std::string("start").size()));
+  }
   if (r.status == planner::PlanStatus::kInvalidGoal) {
-    // "goal: ..." -> the field's name instead of the word goal.
     throw ScenarioError(s.file + ": " + goal_field + r.message.substr(std::string("goal").size()));
   }
   if (r.status == planner::PlanStatus::kInvalidInput) throw ScenarioError(s.file + ": task: " + r.message);
