@@ -33,6 +33,8 @@ struct PlanBenchmarkOptions {
   int runs{10};
   /** Runs for RRTConnect when set (the 50); others use `runs`. */
   std::optional<int> rrtconnect_runs;
+  /** Runs for the other planners when set (srsplan_plan_benchmark's --other-runs). */
+  std::optional<int> other_runs;
   double time_limit_s{10.0};
   std::uint32_t first_seed{1};
   bool progress{false};

@@ -1,6 +1,6 @@
 // srsplan_plan_benchmark: every projection x planner on the case (the tool held pointing down,
 // a wall between start and goal), N seeded runs each. Usage:
-//   srsplan_plan_benchmark [--runs N] [--rrtconnect-runs N] [--time-limit S] [--no-wall]
+//   srsplan_plan_benchmark [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S] [--no-wall]
 //                          [--projections a,b] [--planners A,B]
 #include <cstdlib>
 #include <iostream>
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--runs") options.runs = std::stoi(next());
     else if (a == "--rrtconnect-runs") options.rrtconnect_runs = std::stoi(next());
+    else if (a == "--other-runs") options.other_runs = std::stoi(next());
     else if (a == "--time-limit") options.time_limit_s = std::stod(next());
     else if (a == "--no-wall") wall = false;
     else if (a == "--planners") options.planners = Split(next());
@@ -63,7 +64,16 @@ int main(int argc, char** argv) {
   if (options.rrtconnect_runs) std::cout << " (RRTConnect " << *options.rrtconnect_runs << ")";
   std::cout << ", time limit " << options.time_limit_s << " s, tolerance " << plan_case.constraint.tolerance
             << " (newton at OMPL's " << planner::OmplDefaultProjectionTolerance() << ")\n";
-  const auto cells = bench::RunPlanBenchmark(model, &world, plan_case, options, isatty(2) ? &std::cerr : nullptr);
-  bench::PrintPlanTable(cells, std::cout);
+  // One planner at a time, its table printed as soon as it is done (a long run shows what it has).
+  const std::vector<std::string> planners =
+      options.planners.empty() ? planner::ConstrainedPlannerNames() : options.planners;
+  for (const std::string& name : planners) {
+    bench::PlanBenchmarkOptions one = options;
+    one.planners = {name};
+    if (name != "RRTConnect" && options.other_runs) one.runs = *options.other_runs;
+    const auto cells = bench::RunPlanBenchmark(model, &world, plan_case, one, isatty(2) ? &std::cerr : nullptr);
+    bench::PrintPlanTable(cells, std::cout);
+    std::cout << std::flush;
+  }
   return 0;
 }

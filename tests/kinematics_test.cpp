@@ -43,7 +43,9 @@ Jacobian NumericJacobian(const RobotModel& model, const Eigen::VectorXd& q, doub
 
 // sqrt(det(J J^T)) as the product of J's singular values: the same quantity by another route.
 double SvdManipulability(const Jacobian& J) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  // JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export its MatrixXd instantiation,
+  // which then preempts the one inside libompl (OMPL's Newton projection asserts).
+  const Eigen::JacobiSVD<Jacobian> svd(J);
   double w = 1.0;
   for (int i = 0; i < svd.singularValues().size(); ++i) w *= svd.singularValues()[i];
   return w;

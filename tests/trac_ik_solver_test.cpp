@@ -75,7 +75,9 @@ double Manip1Oracle(const Eigen::VectorXd& q) {
 double Manip2Oracle(const Eigen::VectorXd& q) {
   Jacobian J(6, Iiwa().num_joints());
   GeometricJacobian(Iiwa(), q, &J);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  // JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export its MatrixXd instantiation,
+  // which then preempts the one inside libompl (OMPL's Newton projection asserts).
+  const Eigen::JacobiSVD<Jacobian> svd(J);
   const Eigen::VectorXd s = svd.singularValues();
   return s[s.size() - 1] / s[0];
 }
