@@ -267,7 +267,7 @@ TEST_F(LoaderTest, EveryMistakeNamesTheFileTheFieldAndWhatWasExpected) {
        "task.radius_m: expected a positive number, got \"0.1\""},
       {"missing field", base + "task: {kind: circle}\n", "task.radius_m: missing (expected a positive number)"},
       {"unknown kind", base + "task: {kind: spiral}\n",
-       "task.kind: expected one of circle, square, screw, joint_line, waypoints, got spiral"},
+       "task.kind: expected one of circle, square, screw, joint_line, waypoints, plan, got spiral"},
       {"non-integer count", base + "task: {kind: circle, radius_m: 0.1, cycles: 2.5}\n",
        "task.cycles: expected a positive integer, got 2.5"},
       {"too few points", base + "task: {kind: circle, radius_m: 0.1, points_per_cycle: 2}\n",
