@@ -5,9 +5,11 @@ include(GoogleTest)
 srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's screenshots
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES})
-# The scene tests reproduce FCL's faults with plain FCL and use it as an oracle.
-# The physics tests drive the Bullet world through its library (no Bullet type in a test).
-target_link_libraries(srsplan_tests PRIVATE srsplan_app_core srsplan_physics fcl GTest::gtest_main GTest::gmock)
+# The scene tests reproduce FCL's faults with plain FCL and use it as an oracle. The physics tests drive
+# the Bullet world through its library (no Bullet type in a test). The constrained planner's (plan_bench,
+# OMPL) comes first so OMPL is linked before orocos-kdl.
+target_link_libraries(srsplan_tests PRIVATE srsplan::plan_bench srsplan_app_core srsplan_physics fcl GTest::gtest_main
+                                            GTest::gmock)
 target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
 srsplan_warnings(srsplan_tests)
