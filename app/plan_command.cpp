@@ -14,6 +14,8 @@
 #include "app/atomic_file.h"
 #include "app/gnuplot_plots.h"
 #include "app/machine_info.h"
+#include "app/report.h"
+#include "app/run_results.h"
 #include "app/staged_directory.h"
 #include "bench/plan_benchmark.h"
 #include "planner/constrained/constrained_planner.h"
@@ -250,6 +252,7 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
     };
   }
   j["projections"] = runs;
+  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, *w.geometry);  // as a run's: the report draws it
   WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
   const std::vector<Obstacle> none;
   const auto& obstacles = s.spec.scene ? s.spec.scene->obstacles : none;
@@ -260,6 +263,12 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
     WriteFileAtomically((dir / "plots.gp").string(), PlanPlotScript(s.name, labels));
     const PlotRun p = RunGnuplot(dir);
     if (!p.ok) warning = p.message;
+  }
+  // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
+  try {
+    WriteReport(dir);
+  } catch (const std::exception& e) {
+    warning += (warning.empty() ? "" : "; ") + std::string("no report.html: ") + e.what();
   }
   staged.Commit();
 

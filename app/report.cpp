@@ -15,6 +15,7 @@
 #include "app/base64.h"
 #include "app/robot_args.h"
 #include "ik/ik_solver.h"
+#include "ik/kinematics.h"
 #include "ik/robot_model.h"
 #include "scene/mesh_loader.h"
 
@@ -111,6 +112,53 @@ Csv ReadCsv(const fs::path& path) {
   return csv;
 }
 
+/**
+ * A plan's trajectory (one row per interpolated state: `index`, `q<j>_rad`, ...) as a run's trajectory of
+ * `frames` rows, so that projections with different state counts replay on one time line: the states are
+ * resampled at even fractions of the path (linear between consecutive states, which the planner
+ * interpolated densely: the joints and the planner's tool point), the elbow point (joint 4's origin, as in
+ * a run's files) by FK, every frame "solved".
+ */
+Csv PlanAsTrajectory(const Csv& plan, const RobotModel& model, int frames) {
+  const int n = model.num_joints();
+  std::vector<int> q_cols;
+  for (int j = 1; j <= n; ++j) q_cols.push_back(plan.Column("q" + std::to_string(j) + "_rad"));
+  const std::vector<int> xyz{plan.Column("x_m"), plan.Column("y_m"), plan.Column("z_m")};
+  const std::size_t states = plan.rows.size();
+  if (states == 0) throw ReportError(plan.path.string() + ": no rows");
+  Csv out;
+  out.path = plan.path;
+  for (int j = 1; j <= n; ++j) out.header.push_back("q" + std::to_string(j));
+  for (const char* h : {"x_m", "y_m", "z_m", "elbow_x_m", "elbow_y_m", "elbow_z_m", "status"}) out.header.push_back(h);
+  auto cell = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return std::string(buf);
+  };
+  std::vector<Eigen::Isometry3d> X;
+  Eigen::VectorXd q(n);
+  for (int f = 0; f < frames; ++f) {
+    const double u = frames > 1 ? static_cast<double>(f) * static_cast<double>(states - 1) / (frames - 1) : 0.0;
+    const std::size_t a = std::min(static_cast<std::size_t>(std::floor(u)), states - 1);
+    const std::size_t b = std::min(a + 1, states - 1);
+    const double t = u - static_cast<double>(a);
+    for (int j = 0; j < n; ++j) {
+      q[j] = (1 - t) * plan.Number(a, q_cols[static_cast<std::size_t>(j)]) + t * plan.Number(b, q_cols[static_cast<std::size_t>(j)]);
+    }
+    JointFrames(model, q, &X);
+    std::vector<std::string> row;
+    for (int j = 0; j < n; ++j) row.push_back(cell(q[j]));
+    Eigen::Vector3d tool;  // the constrained tool point as the planner wrote it (a tool offset included)
+    for (int k = 0; k < 3; ++k) tool[k] = (1 - t) * plan.Number(a, xyz[static_cast<std::size_t>(k)]) + t * plan.Number(b, xyz[static_cast<std::size_t>(k)]);
+    const Eigen::Vector3d elbow = X[std::min<std::size_t>(3, static_cast<std::size_t>(n))].translation();
+    for (int k = 0; k < 3; ++k) row.push_back(cell(tool[k]));
+    for (int k = 0; k < 3; ++k) row.push_back(cell(elbow[k]));
+    row.push_back(to_string(IkStatus::kSolved));
+    out.rows.push_back(std::move(row));
+  }
+  return out;
+}
+
 /** Columns `names` of every row, row-major, as float32 base64. */
 std::string Columns(const Csv& csv, const std::vector<std::string>& names) {
   std::vector<int> cols;
@@ -182,6 +230,14 @@ constexpr SummaryColumn kSummaryColumns[] = {
     {"min clearance (mm)", "min_clearance_m", "%.1f", 1e3},
     {"elbow clearance (mm)", "min_elbow_clearance_m", "%.1f", 1e3},
     {"collision points", "collision_points", "%.0f", 1},
+    // A plan's projections (task kind plan).
+    {"planning time (s)", "planning_time_s", "%.4f", 1},
+    {"states", "states", "%.0f", 1},
+    {"joint path (rad)", "path_length_joint_rad", "%.3f", 1},
+    {"tool path (m)", "path_length_tool_m", "%.3f", 1},
+    {"max |F|", "max_violation", "%.2e", 1},
+    {"elbow travel (rad)", "elbow_travel_rad", "%.3f", 1},
+    {"projection median (us)", "projection.median_us", "%.2f", 1},
 };
 
 std::string Cell(const json& solver, const SummaryColumn& c) {
@@ -198,7 +254,7 @@ std::string Cell(const json& solver, const SummaryColumn& c) {
 }
 
 std::string SummaryTable(const json& metrics, const std::vector<std::string>& labels) {
-  const json& solvers = metrics.at("solvers");
+  const json& solvers = metrics.contains("solvers") ? metrics.at("solvers") : metrics.at("projections");
   std::vector<const SummaryColumn*> shown;  // a column is shown when some solver has its key
   for (const auto& c : kSummaryColumns) {
     for (const auto& l : labels) {
@@ -453,12 +509,20 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
   } catch (const json::parse_error& e) {
     throw ReportError(metrics_file.string() + ": not valid JSON: " + e.what());
   }
-  const json& solvers = Field(metrics, "solvers", metrics_file, "");
+  // A plan's folder (task kind plan) lists projections, each with its own number of states.
+  const bool plan = !metrics.contains("solvers") && metrics.contains("projections");
+  const char* key = plan ? "projections" : "solvers";
+  const json& solvers = Field(metrics, key, metrics_file, "");
   if (!solvers.is_object() || solvers.empty()) {
-    throw ReportError(metrics_file.string() + ": solvers: expected an object with one entry per solver");
+    throw ReportError(metrics_file.string() + ": " + key + ": expected an object with one entry per " +
+                      (plan ? "projection" : "solver"));
   }
   std::vector<std::string> labels;
-  for (const auto& item : solvers.items()) labels.push_back(item.key());
+  for (const auto& item : solvers.items()) {
+    if (plan && !(item.value().is_object() && item.value().value("solved", false))) continue;  // nothing to replay
+    labels.push_back(item.key());
+  }
+  if (labels.empty()) throw ReportError(metrics_file.string() + ": projections: none solved, nothing to replay");
 
   ReportSummary summary;
   summary.file = results_dir / kReportFile;
@@ -480,12 +544,25 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
   for (int j = 1; j <= n; ++j) q_columns.push_back("q" + std::to_string(j));
   json solver_blocks = json::array();
   summary.clearance = true;
+  std::map<std::string, Csv> plan_paths;  // a plan's projections, resampled to its longest path's states
+  if (plan) {
+    std::size_t longest = 0;
+    for (const auto& label : labels) {
+      const fs::path traj_file = results_dir / ("trajectory_" + label + ".csv");
+      if (!fs::exists(traj_file)) {
+        throw ReportError(traj_file.string() + ": not found (metrics.json lists projection " + label + " as solved)");
+      }
+      plan_paths[label] = ReadCsv(traj_file);
+      longest = std::max(longest, plan_paths[label].rows.size());
+    }
+    for (auto& [label, csv] : plan_paths) csv = PlanAsTrajectory(csv, model, static_cast<int>(longest));
+  }
   for (const auto& label : labels) {
     const fs::path traj_file = results_dir / ("trajectory_" + label + ".csv");
-    if (!fs::exists(traj_file)) {
+    if (!plan && !fs::exists(traj_file)) {
       throw ReportError(traj_file.string() + ": not found (metrics.json lists solver " + label + ")");
     }
-    const Csv traj = ReadCsv(traj_file);
+    const Csv traj = plan ? plan_paths.at(label) : ReadCsv(traj_file);
     const int frames = static_cast<int>(traj.rows.size());
     if (frames == 0) throw ReportError(traj_file.string() + ": no rows");
     if (solver_blocks.empty()) {

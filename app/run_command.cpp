@@ -190,7 +190,7 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
   nlohmann::json names = nlohmann::json::object();
   for (const auto& o : outcomes) names[o.label] = o.solver_name;
   j["solver_names"] = names;
-  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, results);
+  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, *results.geometry);
   j["solvers"] = SolversJson(results);
   if (s.spec.simulate) {
     j["simulation_settings"] = SimulationSettingsJson(*s.spec.simulate);

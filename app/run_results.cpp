@@ -169,18 +169,18 @@ std::string ClearanceCsv(const planner::RunResults& results, const SolverOutcome
   return out;
 }
 
-nlohmann::json SceneJson(const planner::SceneSpec& scene, const planner::RunResults& results) {
+nlohmann::json SceneJson(const planner::SceneSpec& scene, const RobotGeometry& geometry) {
   nlohmann::json j;
   j["collision_model"] = to_string(scene.world.model);
   j["clearance_margin_m"] = scene.world.clearance_margin_m;
   j["motion_step_rad"] = scene.check.motion.max_step_rad;
   nlohmann::json links = nlohmann::json::array(), elbow = nlohmann::json::array();
-  for (const auto& l : results.geometry->links()) links.push_back(l.name);
-  for (const int i : results.geometry->elbow_links()) elbow.push_back(results.geometry->link(i).name);
+  for (const auto& l : geometry.links()) links.push_back(l.name);
+  for (const int i : geometry.elbow_links()) elbow.push_back(geometry.link(i).name);
   j["links"] = links;
   j["elbow_links"] = elbow;
   j["capsules"] = nlohmann::json::array();
-  for (const auto& l : results.geometry->links()) {
+  for (const auto& l : geometry.links()) {
     j["capsules"].push_back({{"link", l.name},
                              {"a_m", {l.capsule.a_m.x(), l.capsule.a_m.y(), l.capsule.a_m.z()}},
                              {"b_m", {l.capsule.b_m.x(), l.capsule.b_m.y(), l.capsule.b_m.z()}},

@@ -53,7 +53,7 @@ std::string ClearanceCsv(const planner::RunResults& results, const SolverOutcome
 
 /** metrics.json's `scene` object: the collision model, the margin, the links (in the CSV's order), the
  *  elbow links and every obstacle with its shape and pose. */
-nlohmann::json SceneJson(const planner::SceneSpec& scene, const planner::RunResults& results);
+nlohmann::json SceneJson(const planner::SceneSpec& scene, const RobotGeometry& geometry);
 
 /** scene_topview.csv: the obstacles' outlines seen from above (x_m, y_m; a blank line between
  *  polylines), for the plots. */

@@ -361,3 +361,44 @@ TEST_F(ReportOfRun, AFieldOfTheWrongTypeNamesMetricsJson) {
 }
 
 }  // namespace
+
+namespace srsplan::app {
+namespace {
+
+// A plan's folder (kind: plan): projections with different state counts replay on the longest one's time
+// line; the first and last frames are the CSV's first and last states exactly (resampling keeps the ends).
+TEST(ReportOfPlan, ProjectionsReplayOnOneTimeLineFromTheirOwnStates) {
+  ScopedTempDir tmp("report_plan");
+  const fs::path dir = tmp / "plan";
+  const auto r = RunSrsplan(tmp.path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/plan_carry_upright.yaml' --out '" +
+                                            dir.string() + "' --quiet --set outputs.plots=false");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir / "report.html"));
+  const nlohmann::json metrics = nlohmann::json::parse(ReadText(dir / "metrics.json"));
+  std::size_t longest = 0, solved = 0;
+  for (const auto& [label, p] : metrics.at("projections").items()) {
+    if (!p.at("solved").get<bool>()) continue;
+    ++solved;
+    longest = std::max(longest, p.at("states").get<std::size_t>());
+  }
+  ASSERT_GT(solved, 0u);
+  const nlohmann::json data = DataBlock(ReadText(dir / "report.html"));
+  EXPECT_EQ(data.at("frames").get<std::size_t>(), longest);
+  ASSERT_EQ(data.at("solvers").size(), solved);
+  EXPECT_FALSE(data.at("scene").is_null()) << "the plan's obstacles are drawn";
+  for (const auto& s : data.at("solvers")) {
+    const std::string label = s.at("label").get<std::string>();
+    SCOPED_TRACE(label);
+    const Table t = ReadTable(dir / ("trajectory_" + label + ".csv"));
+    const std::vector<float> q = DecodeFloats(s.at("q_f32").get<std::string>());
+    ASSERT_EQ(q.size(), longest * 7u);
+    for (int j = 0; j < 7; ++j) {
+      const std::vector<double> col = t.Column("q" + std::to_string(j + 1) + "_rad");
+      EXPECT_NEAR(q[j], col.front(), 1e-6);
+      EXPECT_NEAR(q[(longest - 1) * 7 + j], col.back(), 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace srsplan::app
