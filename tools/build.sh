@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# Configures and builds srsplan (Release) into build/ after installing what is missing.
+# Configures and builds srsplan (Release) into build/ after installing what is missing. With arguments,
+# builds only those targets (e.g. `srsplan srsplan_tests`); without, everything, the benchmarks included.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/install_deps.sh"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j"$(nproc)"
+if [ $# -gt 0 ]; then
+  cmake --build "$root/build" -j"$(nproc)" --target "$@"
+else
+  cmake --build "$root/build" -j"$(nproc)"
+fi
