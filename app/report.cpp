@@ -17,6 +17,7 @@
 #include "ik/ik_solver.h"
 #include "ik/robot_model.h"
 #include "scene/mesh_loader.h"
+#include "scene/physics/part_model.h"
 
 namespace srsplan::app {
 
@@ -356,6 +357,78 @@ json SceneJson(const json& metrics, int* obstacles) {
   return out;
 }
 
+/** The simulated parts (metrics.json "simulation_settings".bolt_urdf): every link of the bolt's URDF
+ *  with a visual mesh, its mesh and the chain of joints from the hole frame (the part's root) to it.
+ *  The page poses a prismatic joint at -depth and a revolute one at -2 pi depth / pitch (the thread).
+ *  Null when the run was not simulated. */
+json SimulationPartsJson(const json& metrics, const fs::path& file, int* parts) {
+  *parts = 0;
+  if (!metrics.contains("simulation_settings") || !metrics["simulation_settings"].is_object()) return nullptr;
+  const std::string urdf = StringField(metrics["simulation_settings"], "bolt_urdf", file, "simulation_settings.");
+  physics::PartModel bolt;
+  try {
+    bolt = physics::LoadPartModel(urdf);
+  } catch (const ModelError& e) {
+    throw ReportError(file.string() + ": simulation_settings.bolt_urdf: " + e.what());
+  }
+  json out = {{"name", bolt.name}, {"parts", json::array()}};
+  for (std::size_t i = 0; i < bolt.links.size(); ++i) {
+    const physics::PartLink& link = bolt.links[i];
+    if (link.visuals.empty()) continue;
+    json chain = json::array();  // root first
+    for (int k = static_cast<int>(i); k >= 0 && bolt.links[static_cast<std::size_t>(k)].parent >= 0;
+         k = bolt.links[static_cast<std::size_t>(k)].parent) {
+      const physics::PartLink& l = bolt.links[static_cast<std::size_t>(k)];
+      const char* kind = l.joint == physics::PartJointKind::kPrismatic  ? "prismatic"
+                         : l.joint == physics::PartJointKind::kRevolute ? "revolute"
+                                                                         : "fixed";
+      chain.insert(chain.begin(), json{{"joint", l.joint_name},
+                                       {"kind", kind},
+                                       {"X_PL", Pose(l.X_PL)},
+                                       {"axis", {l.axis.x(), l.axis.y(), l.axis.z()}}});
+    }
+    for (const physics::PartVisual& v : link.visuals) {
+      json mesh;
+      try {
+        mesh = MeshJson(LoadMesh(v.mesh_path, v.scale));
+      } catch (const ModelError& e) {
+        throw ReportError(urdf + ": link " + link.name + ": " + e.what());
+      }
+      mesh["file"] = fs::path(v.mesh_path).filename().string();
+      out["parts"].push_back({{"link", link.name}, {"chain", chain}, {"X_LV", Pose(v.X_LV)}, {"mesh", mesh}});
+      ++*parts;
+    }
+  }
+  return out;
+}
+
+/** A solver's simulation block: its samples' time and bolt depth (simulation_<label>.csv), the time
+ *  each replay frame is reached, the hole frame and the pitch (metrics.json "simulation".<label>). */
+json SolverSimulationJson(const json& metrics, const fs::path& dir, const std::string& label, int frames) {
+  const fs::path csv_file = dir / ("simulation_" + label + ".csv");
+  const fs::path metrics_file = dir / kMetricsFile;
+  if (!fs::exists(csv_file) || !metrics.contains("simulation") || !metrics["simulation"].contains(label)) return nullptr;
+  const json& sim = metrics["simulation"][label];
+  const std::string where = "simulation." + label + ".";
+  const json& hole = Field(sim, "hole_frame", metrics_file, where);
+  const json& frame_time = Field(sim, "frame_time_s", metrics_file, where);
+  if (!frame_time.is_array() || static_cast<int>(frame_time.size()) != frames) {
+    throw ReportError(metrics_file.string() + ": " + where + "frame_time_s: expected " + std::to_string(frames) +
+                      " times (one per trajectory row)");
+  }
+  const Csv csv = ReadCsv(csv_file);
+  if (csv.rows.empty()) throw ReportError(csv_file.string() + ": no rows");
+  const json& p = Field(hole, "position_m", metrics_file, where + "hole_frame.");
+  const json& q = Field(hole, "quaternion_wxyz", metrics_file, where + "hole_frame.");
+  return {{"hole_frame", {p[0], p[1], p[2], q[1], q[2], q[3], q[0]}},
+          {"pitch_m", Field(sim, "pitch_m", metrics_file, where).get<double>()},
+          {"status", sim.value("status", std::string())},
+          {"samples", csv.rows.size()},
+          {"time_f32", Columns(csv, {"time_s"})},
+          {"depth_f32", Columns(csv, {"depth_m"})},
+          {"frame_time_f32", Float32Base64(frame_time.get<std::vector<double>>())}};
+}
+
 /** `</` would end the <script> that holds the JSON; JSON allows `\/` for `/`. */
 std::string ScriptSafe(const std::string& json_text) {
   std::string out;
@@ -475,6 +548,7 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
   data["scene"] = SceneJson(metrics, &summary.obstacles);
   const double scene_margin = data["scene"].is_null() ? 0.0 : data["scene"]["clearance_margin_m"].get<double>();
   data["colour_margin_m"] = scene_margin > 0 ? scene_margin : kDefaultColourMarginM;
+  data["simulation"] = SimulationPartsJson(metrics, metrics_file, &summary.sim_parts);
 
   std::vector<std::string> q_columns;
   for (int j = 1; j <= n; ++j) q_columns.push_back("q" + std::to_string(j));
@@ -532,6 +606,9 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
     } else {
       summary.clearance = false;
     }
+    b["simulation"] = data["simulation"].is_null() ? json(nullptr)
+                                                    : SolverSimulationJson(metrics, results_dir, label, frames);
+    if (!b["simulation"].is_null()) ++summary.simulated_solvers;
     solver_blocks.push_back(b);
   }
   data["frames"] = summary.frames;
@@ -576,9 +653,11 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
 int RunReport(const std::string& results_dir) {
   for (const fs::path& dir : ReportRunFolders(results_dir)) {
     const ReportSummary s = WriteReport(dir);
-    std::printf("report: %s (%d solvers, %d frames, %d robot meshes, %d obstacles%s, %.1f MB)\n",
+    std::string sim;
+    if (s.sim_parts > 0) sim = ", " + std::to_string(s.sim_parts) + " simulated parts";
+    std::printf("report: %s (%d solvers, %d frames, %d robot meshes, %d obstacles%s%s, %.1f MB)\n",
                 s.file.string().c_str(), s.solvers, s.frames, s.robot_meshes, s.obstacles,
-                s.clearance ? ", clearance" : "", static_cast<double>(s.bytes) / 1e6);
+                s.clearance ? ", clearance" : "", sim.c_str(), static_cast<double>(s.bytes) / 1e6);
   }
   return 0;
 }

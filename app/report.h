@@ -25,6 +25,8 @@ struct ReportSummary {
   int obstacles{0};            ///< from metrics.json "scene" (0 without a scene)
   bool clearance{false};       ///< clearance_<label>.csv read for every solver
   int plots{0};                ///< SVG figures inlined
+  int sim_parts{0};            ///< meshes of the simulated bolt's URDF (plate, bolt); 0 when not simulated
+  int simulated_solvers{0};    ///< solvers with simulation_<label>.csv (the bolt follows them)
   std::size_t bytes{0};
 };
 

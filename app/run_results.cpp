@@ -317,6 +317,11 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
   j["steps"] = r.steps;
   j["simulated_s"] = r.simulated_s;
   j["mlcp_fallbacks"] = r.mlcp_fallbacks;
+  const Eigen::Quaterniond q_WH(r.X_WH.linear());
+  j["hole_frame"] = {{"position_m", {r.X_WH.translation().x(), r.X_WH.translation().y(), r.X_WH.translation().z()}},
+                     {"quaternion_wxyz", {q_WH.w(), q_WH.x(), q_WH.y(), q_WH.z()}}};
+  j["pitch_m"] = r.pitch_m;
+  j["frame_time_s"] = r.point_time_s;
   return j;
 }
 

@@ -223,6 +223,7 @@ TEST_F(ReportInBrowser, PageIsReadyWithTheExpectedMeshesAndFrames) {
   EXPECT_EQ(body.at("data-frames"), std::to_string(rows));
   EXPECT_EQ(body.at("data-solvers"), "2");
   EXPECT_EQ(body.at("data-obstacles"), "1");  // the scenario's wall
+  EXPECT_EQ(body.at("data-sim-parts"), "0");  // not simulated
   EXPECT_EQ(body.at("data-frame"), "30");
   // The page's FK (three.js matrices, float32 joints) against the run's elbow points (C++ FK, doubles).
   EXPECT_LT(std::stod(body.at("data-fk-error-m")), 1e-5);
@@ -263,6 +264,45 @@ TEST_F(ReportInBrowser, ErrorsAreReportedOnTheBody) {
   b = RunChromium(dir_->path(), "--dump-dom", Url(Results() / "report.html", "#solver=nope"));
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(BodyAttributes(b.out)["data-srsplan-status"], "error: #solver=nope: no such solver");
+}
+
+// A short simulated screw run (scenarios/screw_sim.yaml, srs, 2 strokes of 30 points): the page draws
+// the URDF's two visual meshes (plate, bolt) and, at a frame inside the second stroke, the bolt at the
+// depth of simulation_srs.csv's last sample at or before the time metrics.json gives that frame.
+TEST(ReportInBrowserSimulated, PlateAndBoltAreDrawnAtTheSimulatedDepth) {
+  ASSERT_FALSE(FindChromium().empty()) << "chromium not found: install it with tools/install_deps.sh";
+  ScopedTempDir tmp("report_browser_sim");
+  const fs::path out = tmp / "run";
+  const auto r = RunSrsplan(tmp.path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/screw_sim.yaml' --out '" +
+                                            out.string() + "' --solvers srs --set outputs.plots=false"
+                                            " --set task.screw_points=30 --set task.reset_points=20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int frame = 30 + 20 + 15;
+  const Browser b = RunChromium(tmp.path(), "--dump-dom", "file://" + out.string() + "/report.html#frame=" +
+                                                              std::to_string(frame));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto body = BodyAttributes(b.out);
+  ASSERT_EQ(body.at("data-srsplan-status"), "ready");
+  const std::string urdf = ReadText(SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf");
+  EXPECT_EQ(Count(urdf, "<visual>"), 2u);
+  EXPECT_EQ(body.at("data-sim-parts"), "2");
+  EXPECT_EQ(body.at("data-frames"), "80");
+  // The oracle: the frame's time (metrics.json) and the CSV's samples, read here.
+  const nlohmann::json m = nlohmann::json::parse(ReadText(out / "metrics.json"));
+  const double t = m.at("simulation").at("srs").at("frame_time_s").at(frame).get<double>();
+  std::stringstream ss(ReadText(out / "simulation_srs.csv"));
+  std::string line;
+  std::getline(ss, line);
+  double depth = 0;
+  while (std::getline(ss, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    if (static_cast<float>(std::stod(cells.at(0))) > static_cast<float>(t)) break;
+    depth = std::stod(cells.at(3));  // depth_m
+  }
+  EXPECT_GT(depth, 0.0005) << "one stroke turns the bolt in by about 0.75 mm";
+  EXPECT_NEAR(std::stod(body.at("data-sim-depth-m")), depth, 1e-9);
 }
 
 }  // namespace

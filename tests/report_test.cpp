@@ -361,3 +361,86 @@ TEST_F(ReportOfRun, AFieldOfTheWrongTypeNamesMetricsJson) {
 }
 
 }  // namespace
+
+namespace {
+
+// A binary STL's triangle count, read here: the uint32 after the 80-byte header (little-endian).
+std::uint32_t StlTriangles(const fs::path& file) {
+  const std::string b = ReadText(file);
+  EXPECT_GE(b.size(), 84u) << file;
+  std::uint32_t n = 0;
+  for (int k = 0; k < 4; ++k) n |= std::uint32_t{static_cast<unsigned char>(b[80 + k])} << (8 * k);
+  EXPECT_EQ(b.size(), 84u + 50u * n) << file << ": not a binary STL of " << n << " triangles";
+  return n;
+}
+
+// A short simulated screw run (srs, 2 strokes of 40 points, a reset of 20): the bolt and plate in the
+// page's data block against the results files and the part's STL files.
+TEST(ReportOfSimulation, BoltDepthSamplesFrameTimesAndPartMeshesMatchTheResultsFiles) {
+  ScopedTempDir tmp("report_sim");
+  const fs::path out = tmp / "run";
+  const auto r = RunSrsplan(tmp.path(), "run '" SRSPLAN_SOURCE_DIR "/scenarios/screw_sim.yaml' --out '" +
+                                            out.string() + "' --solvers srs --set outputs.plots=false"
+                                            " --set task.screw_points=40 --set task.reset_points=20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = WriteReport(out);
+  EXPECT_EQ(summary.sim_parts, 2);
+  EXPECT_EQ(summary.simulated_solvers, 1);
+  const nlohmann::json data = DataBlock(ReadText(out / "report.html"));
+  const nlohmann::json& parts = data.at("simulation").at("parts");
+  ASSERT_EQ(parts.size(), 2u);
+  const fs::path stl = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/meshes";
+  EXPECT_EQ(parts[0].at("link"), "plate");
+  EXPECT_EQ(parts[0].at("mesh").at("triangles").get<std::uint32_t>(), StlTriangles(stl / "plate.stl"));
+  EXPECT_EQ(DecodeU32(parts[0].at("mesh").at("indices_u32").get<std::string>()).size(), 3u * StlTriangles(stl / "plate.stl"));
+  EXPECT_TRUE(parts[0].at("chain").empty()) << "the plate is the part's root";
+  EXPECT_EQ(parts[1].at("link"), "bolt");
+  EXPECT_EQ(parts[1].at("mesh").at("triangles").get<std::uint32_t>(), StlTriangles(stl / "bolt.stl"));
+  EXPECT_EQ(DecodeU32(parts[1].at("mesh").at("indices_u32").get<std::string>()).size(), 3u * StlTriangles(stl / "bolt.stl"));
+  // meshes/m6_bolt/urdf/m6_bolt.urdf: thread_slide (prismatic, 8 mm above the plate), thread_turn.
+  const nlohmann::json& chain = parts[1].at("chain");
+  ASSERT_EQ(chain.size(), 2u);
+  EXPECT_EQ(chain[0].at("kind"), "prismatic");
+  EXPECT_DOUBLE_EQ(chain[0].at("X_PL")[2].get<double>(), 0.008);
+  EXPECT_EQ(chain[1].at("kind"), "revolute");
+
+  const nlohmann::json& sim = data.at("solvers").at(0).at("simulation");
+  const Table csv = ReadTable(out / "simulation_srs.csv");
+  const std::vector<float> depth = DecodeFloats(sim.at("depth_f32").get<std::string>());
+  const std::vector<float> time = DecodeFloats(sim.at("time_f32").get<std::string>());
+  const std::vector<double> csv_depth = csv.Column("depth_m"), csv_time = csv.Column("time_s");
+  ASSERT_EQ(depth.size(), csv.rows.size());
+  ASSERT_EQ(time.size(), csv.rows.size());
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    EXPECT_EQ(depth[i], static_cast<float>(csv_depth[i])) << i;
+    EXPECT_EQ(time[i], static_cast<float>(csv_time[i])) << i;
+  }
+  const nlohmann::json m = nlohmann::json::parse(ReadText(out / "metrics.json"));
+  EXPECT_FLOAT_EQ(static_cast<float>(depth.back()), static_cast<float>(m.at("simulation").at("srs").at("depth_m").get<double>()));
+  EXPECT_DOUBLE_EQ(sim.at("pitch_m").get<double>(), 0.001);  // scenarios/screw_sim.yaml
+  // Frame times: one per trajectory row (40 + 20 + 40), rising; the sample at or before a frame's time
+  // is of the stroke for frames inside a stroke and of the reset inside the reset (the CSV's phases).
+  const std::vector<float> frame_time = DecodeFloats(sim.at("frame_time_f32").get<std::string>());
+  ASSERT_EQ(frame_time.size(), 100u);
+  const int phase = static_cast<int>(std::find(csv.header.begin(), csv.header.end(), "phase") - csv.header.begin());
+  auto phase_at = [&](float t) {
+    std::size_t k = 0;
+    while (k + 1 < csv_time.size() && static_cast<float>(csv_time[k + 1]) <= t) ++k;
+    return csv.rows[k].at(static_cast<std::size_t>(phase));
+  };
+  for (std::size_t f = 1; f < frame_time.size(); ++f) EXPECT_GT(frame_time[f], frame_time[f - 1]) << f;
+  for (int f = 2; f < 40; ++f) EXPECT_EQ(phase_at(frame_time[static_cast<std::size_t>(f)]), "stroke") << f;
+  for (int f = 42; f < 60; ++f) EXPECT_EQ(phase_at(frame_time[static_cast<std::size_t>(f)]), "reset") << f;
+  for (int f = 62; f < 100; ++f) EXPECT_EQ(phase_at(frame_time[static_cast<std::size_t>(f)]), "stroke") << f;
+}
+
+TEST_F(ReportOfRun, WithoutSimulationFilesThereAreNoSimulatedParts) {
+  const fs::path dir = Copy("no_sim");
+  const auto summary = WriteReport(dir);
+  EXPECT_EQ(summary.sim_parts, 0);
+  const nlohmann::json data = DataBlock(ReadText(dir / "report.html"));
+  EXPECT_TRUE(data.at("simulation").is_null());
+  for (const auto& s : data.at("solvers")) EXPECT_TRUE(s.at("simulation").is_null());
+}
+
+}  // namespace

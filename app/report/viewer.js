@@ -3,7 +3,8 @@
 // uint32 arrays are base64 of little-endian values. Poses the meshes by forward kinematics of the
 // exported chain: T_i = T_{i-1} * X_PJ_i * Rot(axis_i, q_i), visual pose = T_body * X_BS.
 // Reports through attributes of the body element: data-srsplan-status = ready (with data-meshes,
-// data-frames, data-solvers, data-obstacles, data-frame) or "error: " and the message.
+// data-frames, data-solvers, data-obstacles, data-sim-parts, data-frame,
+// data-sim-depth-m: the bolt depth drawn) or "error: " and the message.
 (function () {
   'use strict';
 
@@ -188,6 +189,75 @@
       ++obstacleCount;
     });
 
+    // The simulated bolt and plate (data.simulation, when the run was simulated): the plate at the hole
+    // frame, the bolt slid by -depth along and turned by -2 pi depth / pitch about the hole's z (a
+    // right-hand thread), at the depth of the shown solver's last simulation sample up to the time its
+    // reference reached the replay frame (frame_time_f32).
+    var simParts = [], simCount = 0;
+    if (data.simulation) {
+      var partMaterial = new THREE.MeshStandardMaterial({ color: 0xb8bcc4, metalness: 0.6, roughness: 0.35 });
+      var plateMaterial = new THREE.MeshStandardMaterial({ color: 0x6f7f8f, metalness: 0.3, roughness: 0.6 });
+      data.simulation.parts.forEach(function (p) {
+        var g = new THREE.BufferGeometry();
+        g.setAttribute('position', new THREE.BufferAttribute(f32(p.mesh.positions_f32), 3));
+        g.setIndex(new THREE.BufferAttribute(u32(p.mesh.indices_u32), 1));
+        if (g.attributes.position.count !== p.mesh.vertices || g.index.count !== 3 * p.mesh.triangles) {
+          throw new Error('simulated part ' + p.link + ': buffer sizes do not match its counts');
+        }
+        g.computeVertexNormals();
+        var moving = p.chain.some(function (j) { return j.kind !== 'fixed'; });
+        var mesh = new THREE.Mesh(g, moving ? partMaterial : plateMaterial);
+        mesh.matrixAutoUpdate = false;
+        scene.add(mesh);  // small and at the tool path: not part of the view's box
+        ++simCount;
+        simParts.push({ mesh: mesh, X_LV: matrixOf(p.X_LV), chain: p.chain.map(function (j) {
+          return { kind: j.kind, X_PL: matrixOf(j.X_PL), axis: new THREE.Vector3(j.axis[0], j.axis[1], j.axis[2]) };
+        }) });
+      });
+    }
+    var simData = data.solvers.map(function (s) {
+      if (!s.simulation) return null;
+      var sim = { time: f32(s.simulation.time_f32), depth: f32(s.simulation.depth_f32),
+                  frameTime: f32(s.simulation.frame_time_f32), hole: matrixOf(s.simulation.hole_frame),
+                  pitch: s.simulation.pitch_m, status: s.simulation.status };
+      if (sim.time.length !== s.simulation.samples || sim.depth.length !== s.simulation.samples ||
+          sim.frameTime.length !== frames) {
+        throw new Error(s.label + ': simulation arrays do not match their counts');
+      }
+      return sim;
+    });
+    var simMatrix = new THREE.Matrix4(), simJoint = new THREE.Matrix4();
+    function simSample(sim, f) {  // index of the last sample at or before frame f's time (-1: none yet)
+      var t = sim.frameTime[f], lo = -1, hi = sim.time.length - 1;
+      while (lo < hi) {
+        var mid = (lo + hi + 1) >> 1;
+        if (sim.time[mid] <= t) lo = mid; else hi = mid - 1;
+      }
+      return lo;
+    }
+    function poseSimulation(index, f) {  // returns a readout text
+      var sim = index >= 0 ? simData[index] : null;
+      simParts.forEach(function (p) { p.mesh.visible = !!sim; });
+      if (!sim) { body.removeAttribute('data-sim-depth-m'); return ''; }
+      var k = simSample(sim, f), depth = k >= 0 ? sim.depth[k] : 0;
+      body.setAttribute('data-sim-depth-m', depth.toExponential(6));
+      simParts.forEach(function (p) {
+        simMatrix.copy(sim.hole);
+        p.chain.forEach(function (j) {
+          simMatrix.multiply(j.X_PL);
+          if (j.kind === 'prismatic') {
+            simJoint.makeTranslation(-depth * j.axis.x, -depth * j.axis.y, -depth * j.axis.z);
+            simMatrix.multiply(simJoint);
+          } else if (j.kind === 'revolute') {
+            simMatrix.multiply(simJoint.makeRotationAxis(j.axis, -2 * Math.PI * depth / sim.pitch));
+          }
+        });
+        p.mesh.matrix.multiplyMatrices(simMatrix, p.X_LV);
+        p.mesh.matrixWorldNeedsUpdate = true;
+      });
+      return 'simulation t ' + sim.frameTime[f].toFixed(2) + ' s, bolt depth ' + (1000 * depth).toFixed(3) + ' mm';
+    }
+
     // Forward kinematics of frame f for one robot: T[i] = pose of body i in the base frame.
     var T = [], rot = new THREE.Matrix4(), tmp = new THREE.Matrix4();
     for (var b = 0; b <= n; ++b) T.push(new THREE.Matrix4());
@@ -317,6 +387,8 @@
         }
         return s;
       });
+      var simText = poseSimulation(robots.indexOf(shown), frame);
+      if (simText) lines.push(simText);
       readout.textContent = lines.concat(notes).join(' | ');
       body.setAttribute('data-frame', String(frame));
     }
@@ -355,6 +427,7 @@
       body.setAttribute('data-frames', String(frames));
       body.setAttribute('data-solvers', String(robots.length));
       body.setAttribute('data-obstacles', String(obstacleCount));
+      body.setAttribute('data-sim-parts', String(simCount));
       body.setAttribute('data-fk-error-m', fkError.toExponential(3));
       body.setAttribute('data-srsplan-status', 'ready');
     }

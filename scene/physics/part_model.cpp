@@ -1,6 +1,7 @@
 // Reading a gripper or a bolt from its URDF with urdfdom. urdfdom types stay in this file.
 #include "scene/physics/part_model.h"
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -117,6 +118,18 @@ PartModel LoadPartModel(const std::string& urdf_path) {
                            "': part collisions must be boxes, cylinders or spheres (meshes are visual only)");
       }
       out.collisions.push_back(pc);
+    }
+    for (const auto& v : link->visual_array) {
+      if (!v || !v->geometry || v->geometry->type != urdf::Geometry::MESH) continue;  // only meshes are drawn
+      const auto& m = static_cast<const urdf::Mesh&>(*v->geometry);
+      PartVisual pv;
+      const std::filesystem::path file(m.filename);
+      pv.mesh_path = (file.is_absolute() ? file : std::filesystem::path(urdf_path).parent_path() / file)
+                         .lexically_normal()
+                         .string();
+      pv.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      pv.X_LV = ToIsometry(v->origin);
+      out.visuals.push_back(pv);
     }
     model.links.push_back(std::move(out));
     const int self = static_cast<int>(model.links.size()) - 1;

@@ -19,6 +19,15 @@ struct PartCollision {
   Eigen::Vector3d dimensions_m{Eigen::Vector3d::Zero()};
 };
 
+/** A visual mesh of a part's link (drawn by the report; the physics uses the collisions only). */
+struct PartVisual {
+  /** The mesh file, resolved against the URDF's folder. */
+  std::string mesh_path;
+  Eigen::Vector3d scale{Eigen::Vector3d::Ones()};
+  /** Pose of the mesh in the link frame. */
+  Eigen::Isometry3d X_LV{Eigen::Isometry3d::Identity()};
+};
+
 /** Kind of the joint that attaches a part link to its parent. */
 enum class PartJointKind { kRoot, kFixed, kPrismatic, kRevolute };
 
@@ -44,6 +53,7 @@ struct PartLink {
   /** Mass properties in the link frame (BodyInertia's convention). */
   BodyInertia inertia;
   std::vector<PartCollision> collisions;
+  std::vector<PartVisual> visuals;
 };
 
 /** A small articulated part read from a URDF: links in the file's tree order (parents first). */

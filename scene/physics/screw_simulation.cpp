@@ -111,6 +111,8 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
 
   WorldSpec spec = input.world;
   spec.bolt->X_WH = HoleFrameUnderTool(spec.bolt->part, ForwardKinematics(model, input.q_start) * X_TC);
+  result.X_WH = spec.bolt->X_WH;
+  result.pitch_m = spec.bolt->pitch_m;
   auto built = PhysicsWorld::Build(spec);
   if (built.status != BuildStatus::kOk) {
     result.status = ScrewSimulationStatus::kWorldInvalid;
@@ -141,6 +143,12 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
   auto move = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, ScrewPhase phase, int stroke) {
     add(a, b, MoveTime(model, a, b, opt.speed_fraction, dt), phase, stroke);
   };
+  // The time the reference first reaches each path point (a move ends there or starts there first).
+  result.point_time_s.assign(input.q.size(), -1.0);
+  auto reached = [&](int k) {
+    double& slot = result.point_time_s[static_cast<std::size_t>(k)];
+    if (slot < 0.0) slot = t;
+  };
   move(q_above, input.q.front(), ScrewPhase::kApproach, 0);
   add(input.q.front(), input.q.front(), opt.settle_time_s, ScrewPhase::kApproach, 0);
   for (int s = 0; s < input.strokes; ++s) {
@@ -148,14 +156,17 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
     const int last = first + input.screw_points - 1;
     const auto& q0 = input.q[static_cast<std::size_t>(first)];
     add(q0, q0, opt.close_time_s, ScrewPhase::kClose, s);
+    reached(first);
     for (int k = first; k < last; ++k) {
       move(input.q[static_cast<std::size_t>(k)], input.q[static_cast<std::size_t>(k + 1)], ScrewPhase::kStroke, s);
+      reached(k + 1);
     }
     const auto& q1 = input.q[static_cast<std::size_t>(last)];
     add(q1, q1, opt.open_time_s, ScrewPhase::kOpen, s);
     if (s + 1 < input.strokes) {
       for (int k = last; k < last + input.reset_points + 1; ++k) {
         move(input.q[static_cast<std::size_t>(k)], input.q[static_cast<std::size_t>(k + 1)], ScrewPhase::kReset, s);
+        reached(k + 1);
       }
     }
   }

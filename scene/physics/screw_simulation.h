@@ -98,6 +98,14 @@ struct ScrewSimulationResult {
   double real_time_factor{0.0};
   double wall_real_time_factor{0.0};
   std::vector<ScrewSample> samples;
+  /** Where the hole was placed (the plate's frame in the world) and the thread's pitch (m per turn):
+   *  the bolt's frame is the part's q = 0 pose slid by -depth along the hole's z and turned by
+   *  -2 pi depth / pitch about it (right-hand thread). */
+  Eigen::Isometry3d X_WH{Eigen::Isometry3d::Identity()};
+  double pitch_m{0.0};
+  /** For every path point (row of `q`), the time the reference reaches it (s): maps replay frames to
+   *  the samples' time. */
+  std::vector<double> point_time_s;
 };
 
 /** Builds a fresh world from `input.world` (the hole under the tool at FK(q_start)) and plays the task:
