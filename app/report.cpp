@@ -357,33 +357,31 @@ json SceneJson(const json& metrics, int* obstacles) {
   return out;
 }
 
-/** The simulated parts (metrics.json "simulation_settings".bolt_urdf): every link of the bolt's URDF
- *  with a visual mesh, its mesh and the chain of joints from the hole frame (the part's root) to it.
- *  The page poses a prismatic joint at -depth and a revolute one at -2 pi depth / pitch (the thread).
- *  Null when the run was not simulated. */
-json SimulationPartsJson(const json& metrics, const fs::path& file, int* parts) {
-  *parts = 0;
-  if (!metrics.contains("simulation_settings") || !metrics["simulation_settings"].is_object()) return nullptr;
-  const std::string urdf = StringField(metrics["simulation_settings"], "bolt_urdf", file, "simulation_settings.");
-  physics::PartModel bolt;
+/** The visual meshes of a part's URDF, each with the chain of joints from the part's root to its link
+ *  (root first) and where the root is: "hole" (the bolt's plate, at the hole frame) or "tool" (the
+ *  gripper, whose root the runs mount at the robot's tool frame: GripperMount's X_TG is the identity
+ *  in planner/simulation_step.cpp). Appends to `parts`. */
+void AddPartMeshes(const std::string& urdf, const std::string& field, const char* attach, const fs::path& file,
+                   json* parts) {
+  physics::PartModel part;
   try {
-    bolt = physics::LoadPartModel(urdf);
+    part = physics::LoadPartModel(urdf);
   } catch (const ModelError& e) {
-    throw ReportError(file.string() + ": simulation_settings.bolt_urdf: " + e.what());
+    throw ReportError(file.string() + ": simulation_settings." + field + ": " + e.what());
   }
-  json out = {{"name", bolt.name}, {"parts", json::array()}};
-  for (std::size_t i = 0; i < bolt.links.size(); ++i) {
-    const physics::PartLink& link = bolt.links[i];
+  for (std::size_t i = 0; i < part.links.size(); ++i) {
+    const physics::PartLink& link = part.links[i];
     if (link.visuals.empty()) continue;
-    json chain = json::array();  // root first
-    for (int k = static_cast<int>(i); k >= 0 && bolt.links[static_cast<std::size_t>(k)].parent >= 0;
-         k = bolt.links[static_cast<std::size_t>(k)].parent) {
-      const physics::PartLink& l = bolt.links[static_cast<std::size_t>(k)];
+    json chain = json::array();
+    for (int k = static_cast<int>(i); k >= 0 && part.links[static_cast<std::size_t>(k)].parent >= 0;
+         k = part.links[static_cast<std::size_t>(k)].parent) {
+      const physics::PartLink& l = part.links[static_cast<std::size_t>(k)];
       const char* kind = l.joint == physics::PartJointKind::kPrismatic  ? "prismatic"
                          : l.joint == physics::PartJointKind::kRevolute ? "revolute"
                                                                          : "fixed";
       chain.insert(chain.begin(), json{{"joint", l.joint_name},
                                        {"kind", kind},
+                                       {"multiplier", l.mimic_joint.empty() ? 1.0 : l.mimic_multiplier},
                                        {"X_PL", Pose(l.X_PL)},
                                        {"axis", {l.axis.x(), l.axis.y(), l.axis.z()}}});
     }
@@ -395,11 +393,30 @@ json SimulationPartsJson(const json& metrics, const fs::path& file, int* parts) 
         throw ReportError(urdf + ": link " + link.name + ": " + e.what());
       }
       mesh["file"] = fs::path(v.mesh_path).filename().string();
-      out["parts"].push_back({{"link", link.name}, {"chain", chain}, {"X_LV", Pose(v.X_LV)}, {"mesh", mesh}});
-      ++*parts;
+      parts->push_back({{"part", part.name},
+                        {"link", link.name},
+                        {"attach", attach},
+                        {"chain", chain},
+                        {"X_LV", Pose(v.X_LV)},
+                        {"mesh", mesh}});
     }
   }
-  return out;
+}
+
+/** The simulated parts (metrics.json "simulation_settings"): the bolt's URDF (plate and bolt; the
+ *  page poses its prismatic joint at -depth and its revolute one at -2 pi depth / pitch, the thread)
+ *  and the gripper's (palm and fingers; prismatic joints at the sample's finger position times their
+ *  mimic multiplier). Null when the run was not simulated. */
+json SimulationPartsJson(const json& metrics, const fs::path& file, int* count) {
+  *count = 0;
+  if (!metrics.contains("simulation_settings") || !metrics["simulation_settings"].is_object()) return nullptr;
+  const json& settings = metrics["simulation_settings"];
+  json parts = json::array();
+  AddPartMeshes(StringField(settings, "bolt_urdf", file, "simulation_settings."), "bolt_urdf", "hole", file, &parts);
+  AddPartMeshes(StringField(settings, "gripper_urdf", file, "simulation_settings."), "gripper_urdf", "tool", file,
+                &parts);
+  *count = static_cast<int>(parts.size());
+  return {{"parts", parts}};
 }
 
 /** A solver's simulation block: its samples' time and bolt depth (simulation_<label>.csv), the time
@@ -426,6 +443,7 @@ json SolverSimulationJson(const json& metrics, const fs::path& dir, const std::s
           {"samples", csv.rows.size()},
           {"time_f32", Columns(csv, {"time_s"})},
           {"depth_f32", Columns(csv, {"depth_m"})},
+          {"finger_f32", Columns(csv, {"finger_m"})},
           {"frame_time_f32", Float32Base64(frame_time.get<std::vector<double>>())}};
 }
 

@@ -267,7 +267,7 @@ TEST_F(ReportInBrowser, ErrorsAreReportedOnTheBody) {
 }
 
 // A short simulated screw run (scenarios/screw_sim.yaml, srs, 2 strokes of 30 points): the page draws
-// the URDF's two visual meshes (plate, bolt) and, at a frame inside the second stroke, the bolt at the
+// the parts' URDFs' visual meshes (plate, bolt, the gripper's palm and fingers) and, at a frame inside the second stroke, the bolt at the
 // depth of simulation_srs.csv's last sample at or before the time metrics.json gives that frame.
 TEST(ReportInBrowserSimulated, PlateAndBoltAreDrawnAtTheSimulatedDepth) {
   ASSERT_FALSE(FindChromium().empty()) << "chromium not found: install it with tools/install_deps.sh";
@@ -283,9 +283,10 @@ TEST(ReportInBrowserSimulated, PlateAndBoltAreDrawnAtTheSimulatedDepth) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   const auto body = BodyAttributes(b.out);
   ASSERT_EQ(body.at("data-srsplan-status"), "ready");
-  const std::string urdf = ReadText(SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf");
-  EXPECT_EQ(Count(urdf, "<visual>"), 2u);
-  EXPECT_EQ(body.at("data-sim-parts"), "2");
+  const std::size_t visuals = Count(ReadText(SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf"), "<visual>") +
+                              Count(ReadText(SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf"), "<visual>");
+  EXPECT_EQ(visuals, 5u);  // plate, bolt, palm, two fingers
+  EXPECT_EQ(body.at("data-sim-parts"), std::to_string(visuals));
   EXPECT_EQ(body.at("data-frames"), "80");
   // The oracle: the frame's time (metrics.json) and the CSV's samples, read here.
   const nlohmann::json m = nlohmann::json::parse(ReadText(out / "metrics.json"));

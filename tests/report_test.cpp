@@ -374,8 +374,8 @@ std::uint32_t StlTriangles(const fs::path& file) {
   return n;
 }
 
-// A short simulated screw run (srs, 2 strokes of 40 points, a reset of 20): the bolt and plate in the
-// page's data block against the results files and the part's STL files.
+// A short simulated screw run (srs, 2 strokes of 40 points, a reset of 20): the bolt, plate and gripper
+// in the page's data block against the results files and the parts' URDFs and STL files.
 TEST(ReportOfSimulation, BoltDepthSamplesFrameTimesAndPartMeshesMatchTheResultsFiles) {
   ScopedTempDir tmp("report_sim");
   const fs::path out = tmp / "run";
@@ -384,11 +384,11 @@ TEST(ReportOfSimulation, BoltDepthSamplesFrameTimesAndPartMeshesMatchTheResultsF
                                             " --set task.screw_points=40 --set task.reset_points=20");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = WriteReport(out);
-  EXPECT_EQ(summary.sim_parts, 2);
+  EXPECT_EQ(summary.sim_parts, 5);  // plate, bolt; the gripper's palm and two fingers
   EXPECT_EQ(summary.simulated_solvers, 1);
   const nlohmann::json data = DataBlock(ReadText(out / "report.html"));
   const nlohmann::json& parts = data.at("simulation").at("parts");
-  ASSERT_EQ(parts.size(), 2u);
+  ASSERT_EQ(parts.size(), 5u);
   const fs::path stl = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/meshes";
   EXPECT_EQ(parts[0].at("link"), "plate");
   EXPECT_EQ(parts[0].at("mesh").at("triangles").get<std::uint32_t>(), StlTriangles(stl / "plate.stl"));
@@ -403,6 +403,24 @@ TEST(ReportOfSimulation, BoltDepthSamplesFrameTimesAndPartMeshesMatchTheResultsF
   EXPECT_EQ(chain[0].at("kind"), "prismatic");
   EXPECT_DOUBLE_EQ(chain[0].at("X_PL")[2].get<double>(), 0.008);
   EXPECT_EQ(chain[1].at("kind"), "revolute");
+  // meshes/gripper_2f85/urdf/gripper_2f85.urdf: palm on the root, fingers on prismatic joints (the
+  // right one mimics the left with multiplier 1), all on the tool frame.
+  const fs::path gstl = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/meshes";
+  const std::vector<std::pair<std::string, std::string>> gripper = {
+      {"gripper_base", "palm.stl"}, {"finger_left", "finger.stl"}, {"finger_right", "finger.stl"}};
+  for (std::size_t k = 0; k < gripper.size(); ++k) {
+    const nlohmann::json& p = parts[2 + k];
+    EXPECT_EQ(p.at("link"), gripper[k].first);
+    EXPECT_EQ(p.at("attach"), "tool");
+    EXPECT_EQ(p.at("mesh").at("triangles").get<std::uint32_t>(), StlTriangles(gstl / gripper[k].second));
+    EXPECT_EQ(p.at("chain").size(), k == 0 ? 0u : 1u);
+    if (k > 0) {
+      EXPECT_EQ(p.at("chain")[0].at("kind"), "prismatic");
+      EXPECT_EQ(p.at("chain")[0].at("multiplier").get<double>(), 1.0);
+    }
+  }
+  EXPECT_EQ(parts[0].at("attach"), "hole");
+  EXPECT_EQ(parts[1].at("attach"), "hole");
 
   const nlohmann::json& sim = data.at("solvers").at(0).at("simulation");
   const Table csv = ReadTable(out / "simulation_srs.csv");
@@ -411,7 +429,11 @@ TEST(ReportOfSimulation, BoltDepthSamplesFrameTimesAndPartMeshesMatchTheResultsF
   const std::vector<double> csv_depth = csv.Column("depth_m"), csv_time = csv.Column("time_s");
   ASSERT_EQ(depth.size(), csv.rows.size());
   ASSERT_EQ(time.size(), csv.rows.size());
+  const std::vector<float> finger = DecodeFloats(sim.at("finger_f32").get<std::string>());
+  const std::vector<double> csv_finger = csv.Column("finger_m");
+  ASSERT_EQ(finger.size(), csv.rows.size());
   for (std::size_t i = 0; i < depth.size(); ++i) {
+    EXPECT_EQ(finger[i], static_cast<float>(csv_finger[i])) << i;
     EXPECT_EQ(depth[i], static_cast<float>(csv_depth[i])) << i;
     EXPECT_EQ(time[i], static_cast<float>(csv_time[i])) << i;
   }

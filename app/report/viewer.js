@@ -189,14 +189,16 @@
       ++obstacleCount;
     });
 
-    // The simulated bolt and plate (data.simulation, when the run was simulated): the plate at the hole
-    // frame, the bolt slid by -depth along and turned by -2 pi depth / pitch about the hole's z (a
-    // right-hand thread), at the depth of the shown solver's last simulation sample up to the time its
-    // reference reached the replay frame (frame_time_f32).
+    // The simulated parts (data.simulation, when the run was simulated): the plate at the hole frame,
+    // the bolt slid by -depth along and turned by -2 pi depth / pitch about the hole's z (a right-hand
+    // thread), the gripper on the robot's tool frame with its fingers at the sample's finger position;
+    // the sample is the shown solver's last one up to the time its reference reached the replay frame
+    // (frame_time_f32).
     var simParts = [], simCount = 0;
     if (data.simulation) {
       var partMaterial = new THREE.MeshStandardMaterial({ color: 0xb8bcc4, metalness: 0.6, roughness: 0.35 });
       var plateMaterial = new THREE.MeshStandardMaterial({ color: 0x6f7f8f, metalness: 0.3, roughness: 0.6 });
+      var gripperMaterial = new THREE.MeshStandardMaterial({ color: 0x303338, metalness: 0.2, roughness: 0.7 });
       data.simulation.parts.forEach(function (p) {
         var g = new THREE.BufferGeometry();
         g.setAttribute('position', new THREE.BufferAttribute(f32(p.mesh.positions_f32), 3));
@@ -205,22 +207,25 @@
           throw new Error('simulated part ' + p.link + ': buffer sizes do not match its counts');
         }
         g.computeVertexNormals();
-        var moving = p.chain.some(function (j) { return j.kind !== 'fixed'; });
-        var mesh = new THREE.Mesh(g, moving ? partMaterial : plateMaterial);
+        var material = p.attach === 'tool' ? gripperMaterial : p.chain.length ? partMaterial : plateMaterial;
+        var mesh = new THREE.Mesh(g, material);
         mesh.matrixAutoUpdate = false;
         scene.add(mesh);  // small and at the tool path: not part of the view's box
         ++simCount;
-        simParts.push({ mesh: mesh, X_LV: matrixOf(p.X_LV), chain: p.chain.map(function (j) {
-          return { kind: j.kind, X_PL: matrixOf(j.X_PL), axis: new THREE.Vector3(j.axis[0], j.axis[1], j.axis[2]) };
+        simParts.push({ mesh: mesh, X_LV: matrixOf(p.X_LV), tool: p.attach === 'tool', chain: p.chain.map(function (j) {
+          return { kind: j.kind, multiplier: j.multiplier, X_PL: matrixOf(j.X_PL),
+                   axis: new THREE.Vector3(j.axis[0], j.axis[1], j.axis[2]) };
         }) });
       });
     }
     var simData = data.solvers.map(function (s) {
       if (!s.simulation) return null;
       var sim = { time: f32(s.simulation.time_f32), depth: f32(s.simulation.depth_f32),
+                  finger: f32(s.simulation.finger_f32),
                   frameTime: f32(s.simulation.frame_time_f32), hole: matrixOf(s.simulation.hole_frame),
                   pitch: s.simulation.pitch_m, status: s.simulation.status };
       if (sim.time.length !== s.simulation.samples || sim.depth.length !== s.simulation.samples ||
+          sim.finger.length !== s.simulation.samples ||
           sim.frameTime.length !== frames) {
         throw new Error(s.label + ': simulation arrays do not match their counts');
       }
@@ -235,21 +240,24 @@
       }
       return lo;
     }
+    // The gripper's root: the shown robot's tool frame, T[n] X_NT (pose() has just run its FK).
+    var toolOffset = matrixOf(robot.X_NT);
     function poseSimulation(index, f) {  // returns a readout text
       var sim = index >= 0 ? simData[index] : null;
       simParts.forEach(function (p) { p.mesh.visible = !!sim; });
       if (!sim) { body.removeAttribute('data-sim-depth-m'); return ''; }
-      var k = simSample(sim, f), depth = k >= 0 ? sim.depth[k] : 0;
+      var k = simSample(sim, f), depth = k >= 0 ? sim.depth[k] : 0, finger = k >= 0 ? sim.finger[k] : 0;
       body.setAttribute('data-sim-depth-m', depth.toExponential(6));
+      forwardKinematics(robots[index], f);
       simParts.forEach(function (p) {
-        simMatrix.copy(sim.hole);
+        if (p.tool) simMatrix.multiplyMatrices(T[n], toolOffset); else simMatrix.copy(sim.hole);
         p.chain.forEach(function (j) {
           simMatrix.multiply(j.X_PL);
+          var v = p.tool ? finger * j.multiplier : j.kind === 'prismatic' ? -depth : -2 * Math.PI * depth / sim.pitch;
           if (j.kind === 'prismatic') {
-            simJoint.makeTranslation(-depth * j.axis.x, -depth * j.axis.y, -depth * j.axis.z);
-            simMatrix.multiply(simJoint);
+            simMatrix.multiply(simJoint.makeTranslation(v * j.axis.x, v * j.axis.y, v * j.axis.z));
           } else if (j.kind === 'revolute') {
-            simMatrix.multiply(simJoint.makeRotationAxis(j.axis, -2 * Math.PI * depth / sim.pitch));
+            simMatrix.multiply(simJoint.makeRotationAxis(j.axis, v));
           }
         });
         p.mesh.matrix.multiplyMatrices(simMatrix, p.X_LV);
