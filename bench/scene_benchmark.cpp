@@ -15,6 +15,8 @@
 
 #include <fcl/fcl.h>
 
+#include "scene/fcl_narrowphase_internal.h"
+
 #include "ik/kinematics.h"
 #include "scene/collision_world.h"
 #include "scene/primitive_distance.h"
@@ -63,12 +65,7 @@ std::string LoadAverage() {
   return one + " " + five + " " + fifteen;
 }
 
-fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.linear();
-  T.translation() = X.translation();
-  return T;
-}
+using srsplan::internal::ToFcl;
 
 }  // namespace
 

@@ -14,16 +14,10 @@
 namespace srsplan {
 namespace {
 
+using internal::ToIsometry;
+
 namespace fs = std::filesystem;
 
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
 
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string out;

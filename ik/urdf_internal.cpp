@@ -40,4 +40,13 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* mes
   return model;
 }
 
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return X;
+}
+
 }  // namespace srsplan::internal

@@ -1,7 +1,9 @@
 #pragma once
-// urdfdom parsing shared by the loaders inside ik/ (not API).
+// urdfdom parsing shared by the URDF loaders (ik/'s robot model, scene/physics' parts); not API.
 
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include <urdf_world/types.h>
 #include <urdf_model/model.h>
@@ -11,5 +13,8 @@ namespace srsplan::internal {
 /** Parses URDF text with urdfdom while holding the one process-wide lock on console_bridge's output
  *  handler, collecting urdfdom's warnings and errors into *messages instead of stderr. Null on failure. */
 urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, std::string* messages);
+
+/** A URDF origin (xyz, rpy read as a quaternion by urdfdom) as an isometry. */
+Eigen::Isometry3d ToIsometry(const urdf::Pose& pose);
 
 }  // namespace srsplan::internal

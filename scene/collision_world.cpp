@@ -18,12 +18,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.linear();
-  T.translation() = X.translation();
-  return T;
-}
+using internal::ToFcl;
 
 // A collision object whose box we may set ourselves (a capsule's is the box of its segment grown by
 // its radius, tighter than FCL's box of the rotated local box).

@@ -1,5 +1,6 @@
 // FCL's narrowphase with guards against its known 0.7 faults. Internal: FCL types appear here, so only
-// scene's .cpp files (and the scene tests that reproduce the faults) include it.
+// scene's .cpp files (and the scene tests that reproduce the faults, and the scene benchmark's plain-FCL
+// baseline) include it.
 #pragma once
 
 #include <vector>
@@ -10,6 +11,14 @@
 #include "scene/primitive_distance.h"
 
 namespace srsplan::internal {
+
+/** An Eigen isometry as FCL's transform. */
+inline fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
+  fcl::Transform3d T = fcl::Transform3d::Identity();
+  T.linear() = X.linear();
+  T.translation() = X.translation();
+  return T;
+}
 
 /** One solid of a pair: FCL geometry, pose in the base frame and, for Convex, its face planes
  *  (n, d with n . p <= d inside, local frame) so witness points can be checked on its surface. */

@@ -8,6 +8,8 @@
 
 #include <fcl/fcl.h>
 
+#include "scene/fcl_narrowphase_internal.h"
+
 #include "ik/kinematics.h"
 #include "ik/statistics.h"
 #include "scene/collision_world.h"
@@ -38,12 +40,7 @@ QueryTiming Time(const std::string& name, int n, const std::function<void(int)>&
 }
 
 
-fcl::Transform3d ToFcl(const Eigen::Isometry3d& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.linear();
-  T.translation() = X.translation();
-  return T;
-}
+using internal::ToFcl;
 
 }  // namespace
 

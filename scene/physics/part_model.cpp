@@ -8,17 +8,13 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "ik/urdf_internal.h"
+
 namespace srsplan::physics {
 namespace {
 
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return X;
-}
+using internal::ToIsometry;
+
 
 }  // namespace
 
@@ -41,8 +37,11 @@ PartModel LoadPartModel(const std::string& urdf_path) {
   if (!in) throw ModelError(urdf_path + ": cannot open the part's URDF");
   std::stringstream text;
   text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(text.str());
-  if (!urdf || !urdf->getRoot()) throw ModelError(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
+  std::string messages;  // urdfdom's output, kept off stderr under the one lock of console_bridge's handler
+  const urdf::ModelInterfaceSharedPtr urdf = internal::ParseUrdf(text.str(), &messages);
+  if (!urdf || !urdf->getRoot()) {
+    throw ModelError(urdf_path + ": not a valid URDF (urdfdom could not parse it)" + (messages.empty() ? "" : ": " + messages));
+  }
 
   PartModel model;
   model.name = urdf->getName();
