@@ -143,6 +143,12 @@ void PrintPlanTable(const std::vector<PlanCell>& cells, std::ostream& out) {
   }
   for (const PlanCell& c : cells) {
     if (c.projection == planner::Projection::kSrs || !srs_median.count(c.planner)) continue;
+    if (c.solved == 0) {  // a median of failures is no time to compare with
+      std::snprintf(line, sizeof line, "speed-up %-11s srs vs %-15s      n/a (solved 0/%d)\n", c.planner.c_str(),
+                    planner::to_string(c.projection), c.runs);
+      out << line;
+      continue;
+    }
     std::snprintf(line, sizeof line, "speed-up %-11s srs vs %-15s %8.1fx (median %.4f s vs %.4f s; solved %d/%d)\n",
                   c.planner.c_str(), planner::to_string(c.projection), Median(c.times_s) / srs_median[c.planner],
                   srs_median[c.planner], Median(c.times_s), c.solved, c.runs);

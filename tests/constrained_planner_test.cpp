@@ -140,6 +140,12 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
       r.time_limit_s = 30.0;
       const PlanResult res = planner.Plan(r);
       SCOPED_TRACE(std::string(to_string(p)) + " " + name + ": " + to_string(res.status) + " " + res.message);
+      if (p == Projection::kTangentBundle && name == "BiTRRT") {
+        // Refused: OMPL 1.5.2's BiTRRT never returns on this space once a geodesic fails (the wall case).
+        EXPECT_EQ(res.status, PlanStatus::kInvalidInput);
+        EXPECT_NE(res.message.find("BiTRRT on the tangent_bundle space"), std::string::npos);
+        continue;
+      }
       EXPECT_NE(res.status, PlanStatus::kInvalidPath);
       EXPECT_NE(res.status, PlanStatus::kInvalidInput);
       if (!res.solved()) continue;

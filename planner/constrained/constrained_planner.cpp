@@ -288,6 +288,13 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
     out.message = "planner: unknown planner '" + request.planner + "'";
     return out;
   }
+  // OMPL 1.5.2: when a TangentBundle geodesic fails, BiTRRT's connectTrees extends by zero-length motions
+  // and never looks at the termination condition (measured: the call does not return). Refused, not hung.
+  if (request.planner == "BiTRRT" && request.projection == Projection::kTangentBundle) {
+    out.message = "planner: BiTRRT on the tangent_bundle space never returns in OMPL 1.5.2 (its connectTrees loops on "
+                  "zero-length motions); use another planner or projection";
+    return out;
+  }
   const ToolConstraintFunction f(model_, request.constraint);
   const double tolerance = request.constraint.tolerance;
   Validity validity(model_, world_, request.clearance_margin_m);
