@@ -103,15 +103,18 @@ TEST(ScenarioRun, ToleranceSweepKeepsSrsDriftFreeAtEveryTolerance) {
   }
 }
 
+// The screw tasks shortened to 80 + 50 + 80 points, without plots; TRAC-IK Distance on one thread capped by
+// work (1500 Newton steps and SQP evaluations per point) instead of 15 ms of wall clock, so the answers do
+// not depend on the load.
+const std::string kShortScrew =
+    " --set outputs.plots=false --set task.screw_points=80 --set task.reset_points=50"
+    " --set 'solvers.tracik_distance={timeout_ms: 600000, max_work: 1500, workers: 1}'";
+
 TEST(ScenarioRun, ScrewingMovesTheSrsElbowAtMostOneMillimetre) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "screw";
-  // Shortened: 80 + 50 + 80 points; TRAC-IK Distance on one thread capped by work (1500 Newton steps and
-  // SQP evaluations per point) instead of 15 ms of wall clock, so the answers do not depend on the load.
   const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + out.string() +
-                                           "' --set outputs.plots=false --set task.screw_points=80"
-                                           " --set task.reset_points=50"
-                                           " --set 'solvers.tracik_distance={timeout_ms: 600000, max_work: 1500, workers: 1}'");
+                                           "'" + kShortScrew);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   const auto m = Metrics(out);
@@ -237,11 +240,8 @@ TEST(ScenarioRun, BadScenarioFilesFailWithTheirMessageAndLeaveNothingBehind) {
 TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "pillar";
-  // Shortened like the screw test; TRAC-IK Distance capped by work on one thread.
   const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw_near_pillar.yaml") + "' --out '" + out.string() +
-                                           "' --set outputs.plots=false --set task.screw_points=80"
-                                           " --set task.reset_points=50"
-                                           " --set 'solvers.tracik_distance={timeout_ms: 600000, max_work: 1500, workers: 1}'");
+                                           "'" + kShortScrew);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   const auto m = Metrics(out);
