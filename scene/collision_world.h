@@ -44,7 +44,8 @@ struct CollisionWorldOptions {
   /** Closed forms for capsule links against boxes, spheres, capsules and planes; false sends those
    *  pairs through FCL's GJK/EPA as well (for comparison). */
   bool closed_form_capsules{true};
-  /** FCL libccd GJK settings: iteration cap and the distance change at which it stops (m). */
+  /** FCL libccd GJK settings: iteration cap and the distance change at which it stops (m). FCL's own
+   *  GJK, the second opinion, keeps FCL's cap (128) with this tolerance. */
   int gjk_max_iterations{1000};
   double gjk_tolerance_m{1e-9};
 };

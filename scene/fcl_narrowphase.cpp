@@ -7,6 +7,11 @@
 
 #include "scene/capsule.h"
 
+template double fcl::distance<fcl::detail::GJKSolver_libccd<double>>(
+    const fcl::CollisionGeometryd* o1, const fcl::Transform3d& tf1, const fcl::CollisionGeometryd* o2,
+    const fcl::Transform3d& tf2, const fcl::detail::GJKSolver_libccd<double>* nsolver,
+    const fcl::DistanceRequestd& request, fcl::DistanceResultd& result);
+
 namespace srsplan::internal {
 namespace {
 
@@ -30,17 +35,16 @@ bool Consistent(const FclSolid& a, const FclSolid& b, const PairDistance& d, dou
   return Residual(a, d.p_a) <= tol && Residual(b, d.p_b) <= tol;
 }
 
-double Tolerance(const fcl::detail::GJKSolver_libccd<double>& s) { return s.distance_tolerance; }
-double Tolerance(const fcl::detail::GJKSolver_indep<double>& s) { return s.gjk_tolerance; }
-fcl::GJKSolverType Type(const fcl::detail::GJKSolver_libccd<double>&) { return fcl::GST_LIBCCD; }
-fcl::GJKSolverType Type(const fcl::detail::GJKSolver_indep<double>&) { return fcl::GST_INDEP; }
-
-template <typename Solver>
-double RunDistance(const FclSolid& a, const FclSolid& b, const Solver& solver, bool signed_distance,
+// An unsigned distance query: libccd through our capped solver, or FCL's own GJK through libfcl.
+double RunDistance(const FclSolid& a, const FclSolid& b, const FclNarrowphase& np, fcl::GJKSolverType type,
                    PairDistance* out) {
-  fcl::DistanceRequestd request(true, signed_distance, 0.0, 0.0, Tolerance(solver), Type(solver));
+  fcl::DistanceRequestd request(true, false, 0.0, 0.0, np.gjk_tolerance_m, type);
   fcl::DistanceResultd result;
-  fcl::distance(a.geometry, a.X, b.geometry, b.X, &solver, request, result);
+  if (type == fcl::GST_LIBCCD) {
+    fcl::distance(a.geometry, a.X, b.geometry, b.X, &np.libccd, request, result);
+  } else {
+    fcl::distance(a.geometry, a.X, b.geometry, b.X, request, result);
+  }
   // fcl::distance swaps a shape-mesh pair to mesh-shape; the result names which geometry comes first.
   const bool swapped = result.o1 != a.geometry;
   out->distance_m = result.min_distance;
@@ -67,9 +71,9 @@ bool AcceptApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance*
   return false;
 }
 
-template <typename Solver>
-bool ApartQuery(const FclSolid& a, const FclSolid& b, const Solver& solver, double tol, PairDistance* out) {
-  RunDistance(a, b, solver, false, out);
+bool ApartQuery(const FclSolid& a, const FclSolid& b, const FclNarrowphase& np, fcl::GJKSolverType type, double tol,
+                PairDistance* out) {
+  RunDistance(a, b, np, type, out);
   return AcceptApart(a, b, tol, out);
 }
 
@@ -80,12 +84,12 @@ struct MprContact {
   Eigen::Vector3d pos{Eigen::Vector3d::Zero()};
 };
 
-MprContact Collide(const FclSolid& a, const FclSolid& b, const fcl::detail::GJKSolver_libccd<double>& solver,
-                   std::size_t max_contacts) {
+// MPR (libccd) with FCL's default collision settings, through libfcl's compiled fcl::collide.
+MprContact Collide(const FclSolid& a, const FclSolid& b, std::size_t max_contacts) {
   fcl::CollisionRequestd request(max_contacts, true);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::CollisionResultd result;
-  fcl::collide(a.geometry, a.X, b.geometry, b.X, &solver, request, result);
+  fcl::collide(a.geometry, a.X, b.geometry, b.X, request, result);
   MprContact c;
   if (!result.isCollision()) return c;
   c.colliding = true;
@@ -244,12 +248,12 @@ void RefineDepth(const FclSolid& a, const FclSolid& b, Eigen::Vector3d* u, doubl
 
 // Overlapping (or nearly touching) convex solids.
 PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks) {
-  const MprContact mpr = Collide(a, b, np.libccd, 1);
+  const MprContact mpr = Collide(a, b, 1);
   if (!mpr.colliding) {
     // GJK found the origin inside the Minkowski difference, MPR does not: they touch within rounding.
     // FCL's own GJK may still give a clean positive answer.
     PairDistance apart;
-    if (ApartQuery(a, b, np.indep, np.witness_tolerance_m, &apart)) return apart;
+    if (ApartQuery(a, b, np, fcl::GST_INDEP, np.witness_tolerance_m, &apart)) return apart;
     ++*fallbacks;
     PairDistance touch;
     touch.distance_m = 0.0;
@@ -267,7 +271,7 @@ PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase&
   FclSolid moved = a;
   moved.X.translation() -= (depth + kHair) * u;
   PairDistance touch;
-  if (ApartQuery(moved, b, np.libccd, np.witness_tolerance_m + kHair, &touch) && touch.distance_m < 10 * kHair + np.witness_tolerance_m) {
+  if (ApartQuery(moved, b, np, fcl::GST_LIBCCD, np.witness_tolerance_m + kHair, &touch) && touch.distance_m < 10 * kHair + np.witness_tolerance_m) {
     PairDistance d;
     d.distance_m = -depth;
     d.p_a = touch.p_a + (depth + kHair) * u;
@@ -285,8 +289,7 @@ PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase&
 FclNarrowphase::FclNarrowphase(int gjk_max_iterations, double gjk_tolerance_m) {
   libccd.max_distance_iterations = static_cast<unsigned int>(std::max(1, gjk_max_iterations));
   libccd.distance_tolerance = gjk_tolerance_m;
-  indep.gjk_max_iterations = std::max(1, gjk_max_iterations);
-  indep.gjk_tolerance = gjk_tolerance_m;
+  this->gjk_tolerance_m = gjk_tolerance_m;
 }
 
 std::vector<Eigen::Vector4d> FacePlanes(const std::vector<Eigen::Vector3d>& vertices,
@@ -369,13 +372,13 @@ double SurfaceResidual(const FclSolid& s, const Eigen::Vector3d& p_W) {
 PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks) {
   const double tol = np.witness_tolerance_m;
   PairDistance first;
-  RunDistance(a, b, np.libccd, false, &first);
+  RunDistance(a, b, np, fcl::GST_LIBCCD, &first);
   if (first.distance_m > 0.0) {
     if (AcceptApart(a, b, tol, &first)) return first;
     // "Apart" with points off the surfaces (e.g. GJK stopped by its iteration cap): ask FCL's own GJK.
     ++*fallbacks;
     PairDistance second;
-    if (ApartQuery(a, b, np.indep, tol, &second)) return second;
+    if (ApartQuery(a, b, np, fcl::GST_INDEP, tol, &second)) return second;
   }
   if (!IsBvh(a) && !IsBvh(b)) return ConvexOverlap(a, b, np, fallbacks);
   if (IsBvh(a) && a.hull && !IsBvh(b)) {
@@ -391,7 +394,7 @@ PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphas
     return by_hull;
   }
   // A mesh against a mesh (or a shape against a mesh obstacle): the deepest triangle contact.
-  const MprContact contact = Collide(a, b, np.libccd, 64);
+  const MprContact contact = Collide(a, b, 64);
   if (contact.colliding) return FromContact(contact);
   PairDistance touch;
   touch.distance_m = 0.0;

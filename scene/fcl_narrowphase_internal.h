@@ -10,6 +10,15 @@
 
 #include "scene/primitive_distance.h"
 
+// FCL's fcl::distance with a solver argument is a template that instantiates FCL's whole distance
+// table (every shape and BVH pair) where it is used: about 90 s of compile time per translation unit
+// under the sanitizers. It is instantiated once, for libccd, in fcl_narrowphase.cpp; every other FCL
+// query here goes through the overloads compiled into Debian's libfcl.
+extern template double fcl::distance<fcl::detail::GJKSolver_libccd<double>>(
+    const fcl::CollisionGeometryd* o1, const fcl::Transform3d& tf1, const fcl::CollisionGeometryd* o2,
+    const fcl::Transform3d& tf2, const fcl::detail::GJKSolver_libccd<double>* nsolver,
+    const fcl::DistanceRequestd& request, fcl::DistanceResultd& result);
+
 namespace srsplan::internal {
 
 /** An Eigen isometry as FCL's transform. */
@@ -35,10 +44,12 @@ struct FclSolid {
   const std::vector<Eigen::Vector3d>* hull_edges{nullptr};
 };
 
-/** The solvers and settings of one thread. */
+/** The solver and settings of one thread. `libccd` (GJK capped at gjk_max_iterations) answers first;
+ *  FCL's own GJK (GST_INDEP, the second opinion) runs through libfcl's compiled overload, with FCL's
+ *  default cap (128 iterations) and the same tolerance. */
 struct FclNarrowphase {
   fcl::detail::GJKSolver_libccd<double> libccd;
-  fcl::detail::GJKSolver_indep<double> indep;
+  double gjk_tolerance_m{1e-9};
   /** Witness points further than this from a surface, or a |p_a - p_b| differing from |distance| by
    *  more than this, reject FCL's answer (m). */
   double witness_tolerance_m{1e-6};
