@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
       links.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Capsuled>(l.capsule.radius_m, axis.norm())));
       Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
       X.translation() = 0.5 * (l.capsule.a_m + l.capsule.b_m);
-      if (axis.norm() > 0) X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+      if (axis.norm() > 0) X.linear() = srsplan::RotationBetween(Eigen::Vector3d::UnitZ(), axis);
       X_body_capsule.push_back(X);
     }
     auto place = [&](const Eigen::VectorXd& q) {

@@ -66,4 +66,12 @@ PoseError ComputePoseError(const Eigen::Isometry3d& X_actual, const Eigen::Isome
   return e;
 }
 
+Eigen::Matrix3d RotationBetween(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d a = from.normalized(), b = to.normalized();
+  const Eigen::Vector3d c = a.cross(b);
+  const double s = c.norm();
+  const Eigen::Vector3d axis = s > 1e-12 ? Eigen::Vector3d(c / s) : a.unitOrthogonal();
+  return Eigen::AngleAxisd(std::atan2(s, a.dot(b)), axis).toRotationMatrix();
+}
+
 }  // namespace srsplan

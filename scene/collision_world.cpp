@@ -385,7 +385,7 @@ CollisionWorld::CollisionWorld(const RobotModel& model, const RobotGeometry& geo
     f.capsule = std::make_shared<fcl::Capsuled>(l.capsule.radius_m, axis.norm());
     f.X_BodyCapsule.translation() = 0.5 * (l.capsule.a_m + l.capsule.b_m);
     if (axis.norm() > 0.0) {
-      f.X_BodyCapsule.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+      f.X_BodyCapsule.linear() = RotationBetween(Eigen::Vector3d::UnitZ(), axis);
     }
     f.capsule->computeLocalAABB();
     f.convex = MakeConvex(l.hull);

@@ -2,6 +2,7 @@
 // and the pose errors of Eq. (40), each against an oracle computed here independently.
 #include "ik/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -43,11 +44,9 @@ Jacobian NumericJacobian(const RobotModel& model, const Eigen::VectorXd& q, doub
 
 // sqrt(det(J J^T)) as the product of J's singular values: the same quantity by another route.
 double SvdManipulability(const Jacobian& J) {
-  // JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export its MatrixXd instantiation,
-  // which then preempts the one inside libompl (OMPL's Newton projection asserts).
-  const Eigen::JacobiSVD<Jacobian> svd(J);
+  const Eigen::VectorXd s = srsplan::testing::SingularValues(J);
   double w = 1.0;
-  for (int i = 0; i < svd.singularValues().size(); ++i) w *= svd.singularValues()[i];
+  for (int i = 0; i < s.size(); ++i) w *= s[i];
   return w;
 }
 
@@ -237,6 +236,37 @@ TEST(Kinematics, PoseErrorOfHalfTurnIsPi) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
   EXPECT_NEAR(ComputePoseError(X, Eigen::Isometry3d::Identity()).rotation_rad, M_PI, 1e-12);
+}
+
+// RotationBetween against what defines it: R maps the first direction onto the second, R is a rotation,
+// and its angle (from the trace) is the angle between the directions, with the axis normal to both;
+// on random pairs and on the parallel and opposite corner cases.
+TEST(Kinematics, RotationBetweenIsTheSmallestRotationOntoTheTarget) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pairs = {
+      {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()},
+      {Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()},
+      {Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(-2, -4, -6)},
+      {Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(1e-13, 0, 1)}};
+  for (int k = 0; k < 200; ++k) {
+    pairs.push_back({Eigen::Vector3d(normal(rng), normal(rng), normal(rng)),
+                     Eigen::Vector3d(normal(rng), normal(rng), normal(rng))});
+  }
+  for (const auto& [a, b] : pairs) {
+    const Eigen::Matrix3d R = RotationBetween(a, b);
+    const Eigen::Vector3d ua = a.normalized(), ub = b.normalized();
+    EXPECT_LT((R * ua - ub).norm(), 1e-12);
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+    const double angle = std::acos(std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0));
+    EXPECT_NEAR(angle, std::acos(std::clamp(ua.dot(ub), -1.0, 1.0)), 1e-6);
+    // The axis (fixed by R) is normal to both directions unless they are (anti)parallel.
+    if (ua.cross(ub).norm() > 1e-6) {
+      const Eigen::Vector3d axis = ua.cross(ub).normalized();
+      EXPECT_LT((R * axis - axis).norm(), 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
+#include "ik/kinematics.h"
 #include "scene/capsule.h"
 
 namespace srsplan {
@@ -182,7 +183,7 @@ TEST(PrimitiveDistance, CapsuleBoxAgreesWithFclOnRandomPoses) {
     // FCL's capsule: centred, along its z axis.
     fcl::Transform3d X_cap = fcl::Transform3d::Identity();
     X_cap.translation() = mid;
-    X_cap.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir).toRotationMatrix();
+    X_cap.linear() = RotationBetween(Eigen::Vector3d::UnitZ(), dir);
     const fcl::Capsuled cap(r, len);
     fcl::DistanceRequestd request(true, true, 0.0, 0.0, 1e-9, fcl::GST_LIBCCD);
     fcl::DistanceResultd result;

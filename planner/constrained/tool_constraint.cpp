@@ -165,7 +165,7 @@ Eigen::Isometry3d ToolConstraintFunction::NearestSatisfyingPose(const Eigen::Iso
   Eigen::Isometry3d X = X_BE;
   if (spec_.axis_B) {
     const Eigen::Vector3d z = X_BE.linear().col(2);
-    X.linear() = Eigen::Quaterniond::FromTwoVectors(z, axis_).toRotationMatrix() * X_BE.linear();
+    X.linear() = RotationBetween(z, axis_) * X_BE.linear();
   }
   if (spec_.orientation_B) X.linear() = *spec_.orientation_B;
   const Eigen::Vector3d p = X_BE.translation();

@@ -17,6 +17,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
 #include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 
+#include "ik/kinematics.h"
+
 namespace srsplan::physics {
 
 const char* to_string(SolverKind kind) {
@@ -267,7 +269,7 @@ struct PhysicsWorld::Impl {
       if (d.norm() < 1e-9) {
         out.push_back({OwnRounded(std::make_unique<btSphereShape>(g.capsule.radius_m)), X});
       } else {
-        X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d.normalized()).toRotationMatrix();
+        X.linear() = RotationBetween(Eigen::Vector3d::UnitZ(), d);
         out.push_back({OwnRounded(std::make_unique<btCapsuleShapeZ>(g.capsule.radius_m, d.norm())), X});
       }
     } else {
