@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "ik/joint_sampling.h"
+#include "ik/kinematics.h"
 #include "ik/robot_model.h"
 
 namespace srsplan::testing {
@@ -193,6 +194,11 @@ inline PoseGap PoseGapOracle(const Eigen::Isometry3d& a, const Eigen::Isometry3d
 inline PoseGap IiwaPoseGap(const Eigen::VectorXd& q, const Eigen::Isometry3d& X) {
   return PoseGapOracle(IiwaDhForwardKinematics(q), X);
 }
+
+/** J's singular values, largest first (Eigen's JacobiSVD; defined in test_support.cpp so the suite
+ *  instantiates the SVD once). JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export a
+ *  MatrixXd instantiation, which then preempts the one inside libompl (OMPL's Newton projection asserts). */
+Eigen::VectorXd SingularValues(const Jacobian& J);
 
 /** Prints q with full precision, for reproducers in SCOPED_TRACE. */
 inline std::string Reproducer(const std::string& label, std::uint64_t seed, int index, const Eigen::VectorXd& q) {

@@ -17,7 +17,6 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include "ik/kinematics.h"
@@ -75,10 +74,7 @@ double Manip1Oracle(const Eigen::VectorXd& q) {
 double Manip2Oracle(const Eigen::VectorXd& q) {
   Jacobian J(6, Iiwa().num_joints());
   GeometricJacobian(Iiwa(), q, &J);
-  // JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export its MatrixXd instantiation,
-  // which then preempts the one inside libompl (OMPL's Newton projection asserts).
-  const Eigen::JacobiSVD<Jacobian> svd(J);
-  const Eigen::VectorXd s = svd.singularValues();
+  const Eigen::VectorXd s = srsplan::testing::SingularValues(J);
   return s[s.size() - 1] / s[0];
 }
 
