@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/install_deps.sh"
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
+bash "$root/tools/configure.sh" "$root/build" -DCMAKE_BUILD_TYPE=Release
 if [ $# -gt 0 ]; then
   cmake --build "$root/build" -j"$(nproc)" --target "$@"
 else

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (into build-asan/,
-# benchmarks left out) after installing what is missing. Any sanitizer report fails the test it occurs
-# in. .ci/run runs it after the README's test command.
+# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (into build-asan/:
+# the srsplan program and the test executable, nothing else) after installing what is missing. Any
+# sanitizer report fails the test it occurs in. .ci/run runs it after the README's test command.
+# Executables are linked without PIE: a PIE test executable under ASan spends about 0.2 s of every
+# start applying three million relocations, and CTest starts it once per test.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/tools/install_deps.sh"
-cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=None -DSRSPLAN_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
-cmake --build "$root/build-asan" -j"$(nproc)"
+bash "$root/tools/configure.sh" "$root/build-asan" -DCMAKE_BUILD_TYPE=None -DSRSPLAN_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="-no-pie"
+cmake --build "$root/build-asan" -j"$(nproc)" --target srsplan srsplan_tests
 cd "$root/build-asan"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

@@ -4,6 +4,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ninja-build                       # the build tool (both cores busy across targets; make waits at each library)
   libeigen3-dev                     # linear algebra
   liburdfdom-dev liburdfdom-headers-dev libtinyxml2-dev  # URDF
   libassimp-dev                     # meshes (STL, OBJ, DAE)
