@@ -286,10 +286,9 @@ PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase&
 
 }  // namespace
 
-FclNarrowphase::FclNarrowphase(int gjk_max_iterations, double gjk_tolerance_m) {
+FclNarrowphase::FclNarrowphase(int gjk_max_iterations, double gjk_tolerance) : gjk_tolerance_m(gjk_tolerance) {
   libccd.max_distance_iterations = static_cast<unsigned int>(std::max(1, gjk_max_iterations));
-  libccd.distance_tolerance = gjk_tolerance_m;
-  this->gjk_tolerance_m = gjk_tolerance_m;
+  libccd.distance_tolerance = gjk_tolerance;
 }
 
 std::vector<Eigen::Vector4d> FacePlanes(const std::vector<Eigen::Vector3d>& vertices,
