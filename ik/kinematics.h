@@ -39,8 +39,9 @@ PoseError ComputePoseError(const Eigen::Isometry3d& X_actual, const Eigen::Isome
 
 /** The smallest rotation taking the direction of `from` onto that of `to` (both nonzero): about
  *  from x to by their angle (atan2, exact near 0 and pi); a half turn about a normal of `from` when they
- *  are opposite. What Eigen's Quaternion::FromTwoVectors gives, without its SVD (whose instantiation
- *  costs about 20 s of compile time per translation unit under the sanitizers). */
+ *  are opposite. Eigen's Quaternion::FromTwoVectors gives the same rotation up to rounding (for exactly
+ *  opposite directions it picks another normal), but instantiates an SVD: about 20 s of compile time
+ *  per translation unit under the sanitizers. */
 Eigen::Matrix3d RotationBetween(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
 
 }  // namespace srsplan

@@ -84,12 +84,14 @@ struct MprContact {
   Eigen::Vector3d pos{Eigen::Vector3d::Zero()};
 };
 
-// MPR (libccd) with FCL's default collision settings, through libfcl's compiled fcl::collide.
-MprContact Collide(const FclSolid& a, const FclSolid& b, std::size_t max_contacts) {
+// MPR through our libccd solver (collision settings left at the solver's defaults). Its collide table
+// costs nothing more here: the instantiated libccd distance instantiates it for its signed branch.
+MprContact Collide(const FclSolid& a, const FclSolid& b, const fcl::detail::GJKSolver_libccd<double>& solver,
+                   std::size_t max_contacts) {
   fcl::CollisionRequestd request(max_contacts, true);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::CollisionResultd result;
-  fcl::collide(a.geometry, a.X, b.geometry, b.X, request, result);
+  fcl::collide(a.geometry, a.X, b.geometry, b.X, &solver, request, result);
   MprContact c;
   if (!result.isCollision()) return c;
   c.colliding = true;
@@ -248,7 +250,7 @@ void RefineDepth(const FclSolid& a, const FclSolid& b, Eigen::Vector3d* u, doubl
 
 // Overlapping (or nearly touching) convex solids.
 PairDistance ConvexOverlap(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks) {
-  const MprContact mpr = Collide(a, b, 1);
+  const MprContact mpr = Collide(a, b, np.libccd, 1);
   if (!mpr.colliding) {
     // GJK found the origin inside the Minkowski difference, MPR does not: they touch within rounding.
     // FCL's own GJK may still give a clean positive answer.
@@ -393,7 +395,7 @@ PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphas
     return by_hull;
   }
   // A mesh against a mesh (or a shape against a mesh obstacle): the deepest triangle contact.
-  const MprContact contact = Collide(a, b, 64);
+  const MprContact contact = Collide(a, b, np.libccd, 64);
   if (contact.colliding) return FromContact(contact);
   PairDistance touch;
   touch.distance_m = 0.0;

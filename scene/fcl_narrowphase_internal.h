@@ -11,9 +11,10 @@
 #include "scene/primitive_distance.h"
 
 // FCL's fcl::distance with a solver argument is a template that instantiates FCL's whole distance
-// table (every shape and BVH pair) where it is used: about 90 s of compile time per translation unit
-// under the sanitizers. It is instantiated once, for libccd, in fcl_narrowphase.cpp; every other FCL
-// query here goes through the overloads compiled into Debian's libfcl.
+// table (every shape and BVH pair), and with it the collide table, where it is used: about 90 s of
+// compile time per translation unit under the sanitizers. It is instantiated once, for libccd, in
+// fcl_narrowphase.cpp (MPR's fcl::collide with that solver comes with it); FCL's own GJK (GST_INDEP)
+// runs through the overload compiled into Debian's libfcl.
 extern template double fcl::distance<fcl::detail::GJKSolver_libccd<double>>(
     const fcl::CollisionGeometryd* o1, const fcl::Transform3d& tf1, const fcl::CollisionGeometryd* o2,
     const fcl::Transform3d& tf2, const fcl::detail::GJKSolver_libccd<double>* nsolver,
@@ -49,12 +50,12 @@ struct FclSolid {
  *  default cap (128 iterations) and the same tolerance. */
 struct FclNarrowphase {
   fcl::detail::GJKSolver_libccd<double> libccd;
-  double gjk_tolerance_m{1e-9};
+  double gjk_tolerance_m;
   /** Witness points further than this from a surface, or a |p_a - p_b| differing from |distance| by
    *  more than this, reject FCL's answer (m). */
   double witness_tolerance_m{1e-6};
 
-  FclNarrowphase(int gjk_max_iterations, double gjk_tolerance_m);
+  FclNarrowphase(int gjk_max_iterations, double gjk_tolerance);
 };
 
 /** Signed distance of a to b (PairDistance convention, base frame) through FCL, guarded:

@@ -4,6 +4,7 @@
 # archived before compiling the next one's sources); a folder configured before keeps its generator.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+[ $# -ge 1 ] || { echo "usage: tools/configure.sh BUILD_DIR [cmake arguments...]" >&2; exit 2; }
 dir="$1"
 shift
 generator=()
