@@ -72,16 +72,19 @@ int RunModel(const ModelArgs& args) {
 
   std::vector<MeshReport> meshes;
   int broken = 0;
+  bool package_not_found = false;
   for (const Shape& shape : model.shapes()) {
     if (shape.type != ShapeType::kMesh) continue;
     MeshReport r{&shape, shape.mesh_path, -1, ""};
     if (shape.mesh_path.empty()) {
       // Resolve again for the paths tried (the loader's message, without throwing).
       std::vector<std::string> tried;
+      bool package_found = false;
       const std::string dir = std::filesystem::path(args.robot.urdf).parent_path().string();
-      ResolveMeshUri(shape.mesh_uri, dir.empty() ? "." : dir, options.package_path, &tried);
-      r.error = "file not found";
-      for (std::size_t i = 0; i < tried.size(); ++i) r.error += (i ? ", '" : "; tried '") + tried[i] + "'";
+      ResolveMeshUri(shape.mesh_uri, dir.empty() ? "." : dir, options.package_path, &tried, &package_found);
+      const MeshNotFound why = DescribeMeshNotFound(shape.mesh_uri, options.package_path, tried, package_found);
+      r.error = why.detail;
+      package_not_found = package_not_found || why.package_not_found;
     } else {
       try {
         r.triangles = static_cast<int>(LoadShapeMesh(shape).triangles.size());
@@ -216,9 +219,12 @@ int RunModel(const ModelArgs& args) {
     }
   }
   if (broken > 0) {
-    std::fprintf(stderr, "srsplan: error: %s: %d of %zu meshes are missing or cannot be read (%s)\n",
+    // The advice `run` and `bench` give for the same description.
+    const std::string advice =
+        package_not_found ? RobotAdvice(ModelErrorKind::kPackageNotFound, RobotArgsContext::kCommandLine) : "";
+    std::fprintf(stderr, "srsplan: error: %s: %d of %zu meshes are missing or cannot be read (%s)%s\n",
                  args.robot.urdf.c_str(), broken, meshes.size(),
-                 args.json_path.empty() ? "listed above" : "their errors are in the JSON report");
+                 args.json_path.empty() ? "listed above" : "their errors are in the JSON report", advice.c_str());
     return 1;
   }
   return 0;

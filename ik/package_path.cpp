@@ -41,6 +41,32 @@ bool IsFile(const fs::path& p) {
 
 }  // namespace
 
+MeshNotFound DescribeMeshNotFound(const std::string& uri, const std::vector<std::string>& package_path,
+                                  const std::vector<std::string>& tried, bool package_found) {
+  auto quoted = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+    return out;
+  };
+  const std::string kPackage = "package://";
+  MeshNotFound out;
+  out.detail = "file not found";
+  if (uri.rfind(kPackage, 0) == 0 && !package_found) {
+    out.package_not_found = true;
+    const std::string rest = uri.substr(kPackage.size());
+    const std::string name = rest.substr(0, rest.find('/'));
+    if (name.empty() || rest.find('/') == std::string::npos) {
+      out.detail = "malformed package:// URI (expected package://NAME/path)";
+      return out;
+    }
+    out.detail = "package '" + name + "' not found in the package path (" +
+                 (package_path.empty() ? std::string("no folders given") : quoted(package_path)) +
+                 ") nor in a folder above the URDF";
+  }
+  out.detail += tried.empty() ? std::string(" (no candidate path)") : "; tried " + quoted(tried);
+  return out;
+}
+
 std::vector<std::string> SplitSearchPath(const std::string& colon_separated) {
   std::vector<std::string> out;
   std::stringstream ss(colon_separated);

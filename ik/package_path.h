@@ -21,6 +21,20 @@ std::optional<std::string> ResolveMeshUri(const std::string& uri, const std::str
                                           const std::vector<std::string>& package_path,
                                           std::vector<std::string>* tried = nullptr, bool* package_found = nullptr);
 
+/** Why a mesh URI resolved to no file, for messages. */
+struct MeshNotFound {
+  /** "file not found; tried 'a', 'b'", or for a package:// URI whose package no folder holds "package 'NAME'
+   *  not found in the package path ('d1', ...) nor in a folder above the URDF; tried ...", or "malformed
+   *  package:// URI (expected package://NAME/path)". */
+  std::string detail;
+  /** The URI is package:// and no folder of its package was found (the fix is a package path). */
+  bool package_not_found{false};
+};
+
+/** The MeshNotFound of `uri` from what ResolveMeshUri reported (`tried`, `package_found`) with `package_path`. */
+MeshNotFound DescribeMeshNotFound(const std::string& uri, const std::vector<std::string>& package_path,
+                                  const std::vector<std::string>& tried, bool package_found);
+
 /** Splits a colon-separated list of directories (as in ROS_PACKAGE_PATH), dropping empty entries. */
 std::vector<std::string> SplitSearchPath(const std::string& colon_separated);
 

@@ -1,7 +1,9 @@
 // Loading a RobotModel from a URDF with urdfdom. urdfdom and tinyxml2 types stay in this file.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <tinyxml2.h>
@@ -141,21 +143,6 @@ class UrdfChainBuilder {
     }
   }
 
-  // Why a mesh URI resolved to no file, with every path tried.
-  std::string NotFoundDetail(const std::string& uri, const std::vector<std::string>& tried, bool package_found) const {
-    const std::string kPackage = "package://";
-    std::string out = "file not found";
-    if (uri.rfind(kPackage, 0) == 0 && !package_found) {
-      const std::string rest = uri.substr(kPackage.size());
-      const std::string name = rest.substr(0, rest.find('/'));
-      if (name.empty() || rest.find('/') == std::string::npos) return "malformed package:// URI (expected package://NAME/path)";
-      out = "package '" + name + "' not found in the package path (" +
-            (options_.package_path.empty() ? std::string("no folders given") : JoinNames(options_.package_path)) +
-            ") nor in a folder above the URDF";
-    }
-    return out + (tried.empty() ? std::string(" (no candidate path)") : "; tried " + JoinNames(tried));
-  }
-
   std::vector<std::string> LinkNames() const {
     std::vector<std::string> names;
     for (const auto& [n, l] : urdf_.links_) names.push_back(n);
@@ -226,11 +213,10 @@ class UrdfChainBuilder {
           if (path) {
             s.mesh_path = *path;
           } else if (options_.require_meshes) {
+            const MeshNotFound why = DescribeMeshNotFound(mesh.filename, options_.package_path, tried, package_found);
             throw ModelError(source_ + ": link '" + link.name + "' " + (collision ? "collision" : "visual") +
-                                 " mesh '" + mesh.filename + "': " + NotFoundDetail(mesh.filename, tried, package_found),
-                             mesh.filename.rfind("package://", 0) == 0 && !package_found
-                                 ? ModelErrorKind::kPackageNotFound
-                                 : ModelErrorKind::kMeshNotFound);
+                                 " mesh '" + mesh.filename + "': " + why.detail,
+                             why.package_not_found ? ModelErrorKind::kPackageNotFound : ModelErrorKind::kMeshNotFound);
           }
           break;
         }
@@ -270,6 +256,53 @@ class UrdfChainBuilder {
   std::map<std::string, bool> on_chain_;
 };
 
+// What makes a document xacro rather than URDF, for the message: an element in the xacro namespace
+// (`<xacro:macro>`, `<xacro:include>`, `<xacro:property>`, a macro call, ...) or a `${...}` / `$(...)`
+// substitution in an attribute; nullopt for a plain URDF. Declaring the namespace alone (`xmlns:xacro`
+// on <robot>, as xacro's own output keeps it) does not count. Iterative, so deep nesting cannot exhaust
+// the stack.
+std::optional<std::string> FindXacroUse(const tinyxml2::XMLDocument& doc) {
+  std::vector<std::string> prefixes{"xacro:"};
+  std::vector<const tinyxml2::XMLElement*> stack;
+  if (doc.RootElement()) stack.push_back(doc.RootElement());
+  // Namespace prefixes bound to xacro's URI anywhere in the document (usually `xacro`).
+  for (std::vector<const tinyxml2::XMLElement*> todo = stack; !todo.empty();) {
+    const tinyxml2::XMLElement* e = todo.back();
+    todo.pop_back();
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string name = a->Name();
+      if (name.rfind("xmlns:", 0) == 0 && std::string(a->Value()).find("xacro") != std::string::npos) {
+        prefixes.push_back(name.substr(6) + ":");
+      }
+    }
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) todo.push_back(c);
+  }
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* e = stack.back();
+    stack.pop_back();
+    const std::string name = e->Name();
+    for (const auto& p : prefixes) {
+      if (name.size() > p.size() && name.compare(0, p.size(), p) == 0) {
+        return "element <" + name + "> on line " + std::to_string(e->GetLineNum());
+      }
+    }
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::string value = a->Value();
+      for (const char* sub : {"${...}", "$(...)"}) {
+        if (value.find(std::string(sub, 2)) != std::string::npos) {
+          return std::string("substitution ") + sub + " in attribute " + a->Name() + " of <" + name + "> on line " +
+                 std::to_string(e->GetLineNum());
+        }
+      }
+    }
+    // Children in reverse, so that the first use in document order is the one reported.
+    const std::size_t first = stack.size();
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+    std::reverse(stack.begin() + static_cast<std::ptrdiff_t>(first), stack.end());
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const RobotModelOptions& options) {
@@ -288,18 +321,24 @@ RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const RobotMod
 
 RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::string& source_name,
                                       const std::string& base_directory, const RobotModelOptions& options) {
-  // xacro is a macro language over URDF: urdfdom would read its unexpanded macros as an empty robot.
-  const bool xacro_name = source_name.size() >= 6 && source_name.compare(source_name.size() - 6, 6, ".xacro") == 0;
-  if (xacro_name || urdf_xml.find("xmlns:xacro") != std::string::npos || urdf_xml.find("<xacro:") != std::string::npos) {
-    throw ModelError(source_name + ": this is a xacro file, not a URDF: expand it first, e.g. `xacro " + source_name +
-                         " > robot.urdf` (ROS's xacro tool), and load the result",
-                     ModelErrorKind::kXacro);
-  }
   // tinyxml2 first: it reports where malformed XML breaks, which urdfdom does not.
   tinyxml2::XMLDocument doc;
   if (doc.Parse(urdf_xml.c_str(), urdf_xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ModelError(source_name + ": malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " +
                      (doc.ErrorStr() ? doc.ErrorStr() : "parse error"));
+  }
+  // xacro is a macro language over URDF: urdfdom would read its unexpanded macros as an empty robot.
+  if (const auto use = FindXacroUse(doc)) {
+    std::string expanded = source_name;
+    const std::string ext = ".xacro";
+    if (expanded.size() > ext.size() && expanded.compare(expanded.size() - ext.size(), ext.size(), ext) == 0) {
+      expanded.resize(expanded.size() - ext.size());
+    } else {
+      expanded = "robot.urdf";
+    }
+    throw ModelError(source_name + ": this is a xacro file, not a URDF (" + *use + "): expand it first, e.g. `xacro " +
+                         source_name + " > " + expanded + "` (ROS's xacro tool), and load the result",
+                     ModelErrorKind::kXacro);
   }
   if (!doc.RootElement() || std::string(doc.RootElement()->Name()) != "robot") {
     throw ModelError(source_name + ": not a URDF: the root element must be <robot>");

@@ -144,13 +144,36 @@ TEST(ModelCommand, ANonSrsArmIsReportedWithItsOffsets) {
 
 TEST(ModelCommand, XacroAndMissingFiles) {
   ScopedTempDir dir("model");
-  WriteText(dir / "arm.urdf.xacro", "<robot name=\"a\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"/>\n");
+  WriteText(dir / "arm.urdf.xacro",
+            "<robot name=\"a\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:include filename=\"arm.xacro\"/>\n</robot>\n");
   CliRun r = RunSrsplan(dir.path(), "model '" + (dir / "arm.urdf.xacro").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.err, HasSubstr("this is a xacro file, not a URDF: expand it first"));
+  EXPECT_THAT(r.err, HasSubstr("this is a xacro file, not a URDF (element <xacro:include> on line 2): expand it first"));
   r = RunSrsplan(dir.path(), "model '" + (dir / "nothing.urdf").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("nothing.urdf: cannot open URDF file"));
+}
+
+// A package:// URI no folder resolves: `model` names the package and gives the advice `bench ik` gives for
+// the same file (the folder to add to --package-path), not a bare "file not found" per mesh.
+TEST(ModelCommand, AnUnresolvedPackageGetsTheSameAdviceAsBench) {
+  ScopedTempDir dir("model");
+  const std::string urdf = (dir / "arm.urdf").string();
+  WriteText(urdf, ReadText(IiwaUrdfPath()));  // package://iiwa14_description/..., no such package near the copy
+  const std::string advice =
+      "add the folder that holds the package to --package-path (colon-separated) or to the ROS_PACKAGE_PATH "
+      "environment variable";
+  const std::string missing = "package 'iiwa14_description' not found in the package path (no folders given) nor "
+                              "in a folder above the URDF";
+  CliRun model = RunSrsplan(dir.path(), "model '" + urdf + "'");
+  EXPECT_EQ(model.exit_code, 1);
+  EXPECT_THAT(model.out, HasSubstr("package://iiwa14_description/meshes/visual/link_0.obj: " + missing + " (no candidate path)"));
+  EXPECT_THAT(model.out, ::testing::Not(HasSubstr(": file not found")));
+  EXPECT_THAT(model.err, HasSubstr("meshes are missing or cannot be read (listed above); " + advice));
+  CliRun bench = RunSrsplan(dir.path(), "bench ik --urdf '" + urdf + "' --samples 1 --quiet");
+  EXPECT_EQ(bench.exit_code, 1);
+  EXPECT_THAT(bench.err, HasSubstr(missing));
+  EXPECT_THAT(bench.err, HasSubstr(advice));
 }
 
 }  // namespace

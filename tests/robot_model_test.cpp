@@ -349,7 +349,53 @@ TEST(RobotModel, XacroIsRecognisedAndMustBeExpandedFirst) {
       ADD_FAILURE() << "expected ModelError";
     } catch (const ModelError& e) {
       EXPECT_EQ(e.kind(), ModelErrorKind::kXacro);
-      EXPECT_THAT(e.what(), HasSubstr(path.string() + ": this is a xacro file, not a URDF: expand it first"));
+      EXPECT_THAT(e.what(), HasSubstr(path.string() + ": this is a xacro file, not a URDF (element <xacro:macro> on line 3)"));
+      const std::string expanded = std::string(name) == "arm.urdf.xacro" ? (dir / "arm.urdf").string() : "robot.urdf";
+      EXPECT_THAT(e.what(), HasSubstr("expand it first, e.g. `xacro " + path.string() + " > " + expanded + "`"));
+    }
+  }
+}
+
+// ROS's xacro keeps `xmlns:xacro` on <robot> in the URDF it writes: the declaration alone is not xacro.
+TEST(RobotModel, AUrdfThatOnlyDeclaresTheXacroNamespaceLoads) {
+  ScopedTempDir dir("urdf");
+  const std::string text =
+      ReplaceOnce(IiwaText(), "<robot name=\"iiwa14\"", "<robot name=\"iiwa14\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\"");
+  for (const char* name : {"iiwa14.urdf", "iiwa14.urdf.xacro"}) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(LoadErrorOf(dir, name, text), "");
+    const RobotModel model = RobotModel::FromUrdfFile((dir / name).string(), IiwaMeshOptions());
+    // The same chain as the shipped file: 7 joints, the flange 1.306 m above the base at q = 0 (datasheet).
+    ASSERT_EQ(model.num_joints(), 7);
+    EXPECT_NEAR(ForwardKinematics(model, Eigen::VectorXd::Zero(7)).translation().z(), 1.306, 1e-12);
+  }
+}
+
+// xacro's substitutions in attributes, and its elements under another prefix bound to its namespace.
+TEST(RobotModel, XacroSubstitutionsAndPrefixesAreRecognised) {
+  ScopedTempDir dir("urdf");
+  struct Case {
+    std::string edit_from, edit_to, what;
+  };
+  const std::vector<Case> cases{
+      {"<link name=\"iiwa_link_3\">", "<link name=\"${prefix}iiwa_link_3\">",
+       "substitution ${...} in attribute name of <link>"},
+      {"package://iiwa14_description/meshes/visual/link_5.obj", "$(find iiwa14_description)/meshes/visual/link_5.obj",
+       "substitution $(...) in attribute filename of <mesh>"},
+      {"<robot name=\"iiwa14\">", "<robot name=\"iiwa14\" xmlns:x=\"http://www.ros.org/wiki/xacro\"><x:property name=\"a\" value=\"1\"/>",
+       "element <x:property>"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const auto path = dir / "arm.urdf";
+    WriteText(path, ReplaceOnce(IiwaText(), c.edit_from, c.edit_to));
+    try {
+      RobotModel::FromUrdfFile(path.string(), IiwaMeshOptions());
+      ADD_FAILURE() << "expected ModelError";
+    } catch (const ModelError& e) {
+      EXPECT_EQ(e.kind(), ModelErrorKind::kXacro);
+      EXPECT_THAT(e.what(), HasSubstr("this is a xacro file, not a URDF (" + c.what));
+      EXPECT_THAT(e.what(), HasSubstr("e.g. `xacro " + path.string() + " > robot.urdf`"));
     }
   }
 }
