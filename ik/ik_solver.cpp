@@ -33,7 +33,7 @@ bool IsValidPose(const Eigen::Isometry3d& X) {
 }
 
 bool ValidateIkInput(const RobotModel& model, const Eigen::Isometry3d& X_BT,
-                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, IkResult* result) {
+                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options, IkResult* result) {
   const char* reason = nullptr;
   if (theta_init.size() != model.num_joints()) {
     reason = "initial joint vector has the wrong number of joints";
@@ -41,6 +41,8 @@ bool ValidateIkInput(const RobotModel& model, const Eigen::Isometry3d& X_BT,
     reason = "initial joint vector contains NaN or inf";
   } else if (!IsValidPose(X_BT)) {
     reason = "target pose contains NaN/inf or its rotation is not orthonormal";
+  } else if (!(options.position_tolerance_m > 0.0) || !(options.rotation_tolerance_rad > 0.0)) {
+    reason = "IkOptions tolerances must be positive";
   }
   if (!reason) return true;
   result->status = IkStatus::kInvalidInput;

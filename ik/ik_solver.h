@@ -81,9 +81,11 @@ class IkSolver {
 /** True when the pose has no NaN or inf and its rotation is orthonormal to 1e-6. */
 bool IsValidPose(const Eigen::Isometry3d& X);
 
-/** Checks the inputs shared by all solvers; on failure fills result (kInvalidInput) and returns false. */
+/** Checks the inputs shared by all solvers (the initial joints, the target pose, and that both
+ *  tolerances are positive: a NaN or negative one would make any answer, or none, "solved"); on failure
+ *  fills result (kInvalidInput) and returns false. */
 bool ValidateIkInput(const RobotModel& model, const Eigen::Isometry3d& X_BT,
-                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, IkResult* result);
+                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options, IkResult* result);
 
 /** Fills position/rotation error of result->q against X_BT by the model's FK (Eq. 40). */
 void FillPoseError(const RobotModel& model, const Eigen::Isometry3d& X_BT, IkResult* result);

@@ -96,7 +96,7 @@ std::unique_ptr<IkWorkspace> KdlSolver::MakeWorkspace() const {
 void KdlSolver::Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const Eigen::VectorXd>& theta_init,
                       const IkOptions& options, IkWorkspace& workspace, IkResult* result) const {
   const auto start = std::chrono::steady_clock::now();
-  if (!ValidateIkInput(model_, X_BT, theta_init, result)) {
+  if (!ValidateIkInput(model_, X_BT, theta_init, options, result)) {
     result->solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return;
   }

@@ -162,7 +162,7 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
   auto finish = [&]() {
     result->solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (!ValidateIkInput(model_, X_BT, theta_init, result)) {
+  if (!ValidateIkInput(model_, X_BT, theta_init, options, result)) {
     finish();
     return;
   }

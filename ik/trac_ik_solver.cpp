@@ -481,7 +481,7 @@ void TracIkSolver::Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const E
                          const IkOptions& options, IkWorkspace& workspace, IkResult* result) const {
   const auto start = Clock::now();
   auto finish = [&] { result->solve_time_s = std::chrono::duration<double>(Clock::now() - start).count(); };
-  if (!ValidateIkInput(model_, X_BT, theta_init, result)) return finish();
+  if (!ValidateIkInput(model_, X_BT, theta_init, options, result)) return finish();
   auto* ws = dynamic_cast<TracIkWorkspace*>(&workspace);
   const double timeout_s = options.timeout_s.value_or(options_.timeout_s);
   const char* invalid = nullptr;

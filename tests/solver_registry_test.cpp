@@ -3,6 +3,7 @@
 // names of option combinations come back from the table; unknown names list the table.
 #include "ik/solver_registry.h"
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -40,6 +41,31 @@ TEST(SolverRegistry, EveryRegisteredNameMakesThatSolver) {
     EXPECT_LE(srsplan::testing::IiwaPoseGap(r.q, X).position_m, 2e-5);
   }
   EXPECT_EQ(SolverNames().size(), RegisteredSolvers().size());
+}
+
+// A NaN, zero or negative tolerance is no tolerance: every solver refuses it instead of calling an answer
+// "solved" (found by the IK fuzz target: SRS called a reachable target solved under a NaN rotation
+// tolerance, an answer no FK check can confirm).
+TEST(SolverRegistry, EverySolverRefusesTolerancesThatAreNotPositive) {
+  Eigen::VectorXd q(7);
+  q << 0.4, 0.7, -0.2, -1.1, 0.3, 0.8, -0.5;
+  const Eigen::Isometry3d X = ForwardKinematics(Iiwa(), q);
+  for (const SolverSpec& spec : RegisteredSolvers()) {
+    SolverConfig config;
+    config.name = spec.name;
+    config.tracik.workers = 1;
+    const auto solver = MakeSolver(config, Iiwa());
+    for (const double bad : {std::nan(""), 0.0, -1e-6}) {
+      for (int which = 0; which < 2; ++which) {
+        SCOPED_TRACE(std::string(spec.name) + (which ? ": rotation " : ": position ") + std::to_string(bad));
+        IkOptions options;
+        (which ? options.rotation_tolerance_rad : options.position_tolerance_m) = bad;
+        const IkResult r = solver->Solve(X, q, options);
+        EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+        EXPECT_STREQ(r.reason, "IkOptions tolerances must be positive");
+      }
+    }
+  }
 }
 
 TEST(SolverRegistry, OptionCombinationsHaveTheirRegisteredNames) {
