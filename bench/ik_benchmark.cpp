@@ -9,6 +9,7 @@
 #include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
 #include "ik/statistics.h"
+#include "planner/cancel.h"
 
 namespace srsplan {
 namespace {
@@ -38,6 +39,11 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
   seeds.reserve(static_cast<std::size_t>(config.samples));
   const Eigen::VectorXd mid = MidRangeJoints(model);
   for (int s = 0; s < config.samples; ++s) {
+    if (planner::CancelRequested(config.cancel)) {
+      IkBenchmarkReport cancelled;
+      cancelled.cancelled = true;
+      return cancelled;
+    }
     targets.push_back(ForwardKinematics(model, SampleJointsUniform(model, target_rng)));
     switch (config.seed_policy) {
       case SeedPolicy::kZeros: seeds.push_back(Eigen::VectorXd::Zero(n)); break;
@@ -58,7 +64,7 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
     double sink = 0.0;
     const int repeats = 5;
     const auto start = Clock::now();
-    for (int r = 0; r < repeats; ++r) {
+    for (int r = 0; r < repeats && !planner::CancelRequested(config.cancel); ++r) {
       for (const auto& q : qs) sink += ForwardKinematics(model, q).translation().x();
     }
     const double total_us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
@@ -81,6 +87,10 @@ IkBenchmarkReport RunIkBenchmark(const RobotModel& model, const std::vector<cons
     std::map<IkStatus, int> statuses;
     double iterations = 0.0;
     for (int s = 0; s < config.samples; ++s) {
+      if (planner::CancelRequested(config.cancel)) {
+        report.cancelled = true;
+        return report;
+      }
       const auto& X = targets[static_cast<std::size_t>(s)];
       const auto start = Clock::now();
       solver->Solve(X, seeds[static_cast<std::size_t>(s)], options, *workspace, &result);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -29,6 +30,8 @@ struct IkBenchmarkConfig {
   std::function<void(const IkSolver& solver, const IkWorkspace& workspace, const Eigen::Isometry3d& target,
                      const IkResult& result)>
       observe;
+  /** Cancellation hook (planner/cancel.h), checked before every solve; null = never. */
+  const std::atomic<bool>* cancel{nullptr};
 };
 
 /** Figures of one solver over all samples. Times include failures. */
@@ -50,6 +53,8 @@ struct IkBenchmarkReport {
   /** Mean time of one forward-kinematics call of the model (the floor any solver pays at least once). */
   double fk_us{0};
   std::vector<SolverBenchmark> solvers;
+  /** The config's cancel flag stopped the run: the figures are partial and must not be reported. */
+  bool cancelled{false};
 };
 
 /** Samples `samples` joint vectors uniformly inside the limits (seeded), takes their FK as targets and

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "planner/cancel.h"
 #include "planner/constrained/srs_projection.h"
 #include "ik/statistics.h"
 
@@ -87,7 +88,9 @@ std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionW
         request.time_limit_s = options.time_limit_s;
         request.seed = options.first_seed + static_cast<std::uint32_t>(r);
         request.sample_region = plan_case.region;
+        request.cancel = options.cancel;
         const planner::PlanResult result = cp.Plan(request);
+        if (planner::CancelRequested(options.cancel)) return cells;
         cell.times_s.push_back(result.timings.planning_s);
         if (result.solved()) {
           ++cell.solved;

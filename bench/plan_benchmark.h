@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -38,6 +39,9 @@ struct PlanBenchmarkOptions {
   double time_limit_s{10.0};
   std::uint32_t first_seed{1};
   bool progress{false};
+  /** Cancellation hook (planner/cancel.h), passed to every plan; once set, RunPlanBenchmark returns the
+   *  cells so far (partial). Null = never. */
+  const std::atomic<bool>* cancel{nullptr};
 };
 
 struct PlanCell {

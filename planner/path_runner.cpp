@@ -1,5 +1,6 @@
 #include "planner/path_runner.h"
 
+#include "planner/cancel.h"
 
 namespace srsplan::planner {
 
@@ -14,6 +15,7 @@ PathSolution SolvePath(const IkSolver& solver, const CartesianPath& path,
   Eigen::VectorXd seed = theta_init;
   const int total = path.size();
   for (int i = 0; i < total; ++i) {
+    if (CancelRequested(options.cancel)) break;
     const Eigen::Isometry3d& X_BT = path.X_BT[static_cast<std::size_t>(i)];
     solver.Solve(X_BT, seed, options.ik, *workspace, &result);
     PathPointResult point = result;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct PathRunOptions {
   IkOptions ik;
   /** Called after each point with (points done, total); may be empty. */
   std::function<void(int, int)> progress;
+  /** Cancellation (planner/cancel.h): checked before each point; once set, SolvePath returns the points
+   *  solved so far (fewer than the path's). */
+  const std::atomic<bool>* cancel{nullptr};
 };
 
 /**
@@ -36,7 +40,7 @@ struct PathRunOptions {
  * seeded with it; SRS keeps its fixed q0 inside the solver and uses it only to choose among its
  * candidates, Eq. 41). After a failed point the last solved joints (theta_init if none yet) are passed
  * on, so one failure does not seed the rest of the path with a non-solution. One workspace is made for
- * the whole path.
+ * the whole path. Cancelled (options.cancel), it returns fewer points than the path has.
  */
 PathSolution SolvePath(const IkSolver& solver, const CartesianPath& path,
                        const Eigen::Ref<const Eigen::VectorXd>& theta_init, const PathRunOptions& options = {});

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "ik/srs_structure.h"
+#include "planner/cancel.h"
 #include "planner/reach_check.h"
 #include "planner/simulation_step.h"
 
@@ -46,6 +47,7 @@ class SolveStep final : public RunStep {
   const char* name() const override { return "solve"; }
   void Run(const RunSpec& spec, RunResults* results, const RunProgress& progress) const override {
     for (std::size_t i = 0; i < results->solvers_run.size(); ++i) {
+      if (CancelRequested(spec.cancel)) return;
       const SolverRunSpec& entry = results->solvers_run[i];
       std::unique_ptr<IkSolver> solver;
       try {
@@ -57,6 +59,7 @@ class SolveStep final : public RunStep {
       }
       PathRunOptions options;
       options.ik = spec.ik;
+      options.cancel = spec.cancel;
       if (progress) {
         options.progress = [&progress, &entry](int done, int total) { progress("solve", entry.label, done, total); };
       }
@@ -64,6 +67,7 @@ class SolveStep final : public RunStep {
       o.label = entry.label;
       o.solver_name = solver->name();
       o.solution = SolvePath(*solver, results->path, spec.initial_joints, options);
+      if (CancelRequested(spec.cancel)) return;  // a partial solution has no figures
       o.metrics = ComputePathMetrics(*spec.model, results->path, o.solution, spec.ik);
       o.q0_search = results->q0_searches[i];
       results->solvers.push_back(std::move(o));
@@ -93,7 +97,11 @@ RunResults RunPipeline(const RunSpec& spec, const std::vector<std::unique_ptr<Ru
   RunResults results;
   results.solvers_run = spec.solvers;
   results.q0_searches.resize(spec.solvers.size());
-  for (const auto& step : steps) step->Run(spec, &results, progress);
+  for (const auto& step : steps) {
+    if (CancelRequested(spec.cancel)) break;
+    step->Run(spec, &results, progress);
+  }
+  results.cancelled = CancelRequested(spec.cancel);
   return results;
 }
 

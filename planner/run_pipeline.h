@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -77,6 +78,10 @@ struct RunSpec {
   std::optional<SceneSpec> scene;
   /** When set, every solver's trajectory is played in the physics world (screw tasks, issue 11). */
   std::optional<SimulationSpec> simulate;
+  /** Cancellation hook (planner/cancel.h), not part of what the run computes: once the flag is true the
+   *  run stops at the next safe point (between steps and solvers, before each path point) and returns
+   *  RunResults::cancelled. Null = never. */
+  const std::atomic<bool>* cancel{nullptr};
 };
 
 /** One solver's outcome: its label, the registered name of the solver that ran, its answers, their
@@ -107,6 +112,8 @@ struct RunResults {
   /** With a scene: the robot's collision geometry and the world of obstacles. */
   std::unique_ptr<const RobotGeometry> geometry;
   std::unique_ptr<const CollisionWorld> world;
+  /** The run was cancelled (RunSpec::cancel): what the steps hold is partial and must not be written. */
+  bool cancelled{false};
 };
 
 /** Progress of long steps: (step, solver label, points done, points in all); may be empty. */
@@ -136,7 +143,8 @@ std::unique_ptr<RunStep> MakeClearanceStep();
 /** The steps of a repetitive-task run, in order. */
 std::vector<std::unique_ptr<RunStep>> DefaultRunSteps();
 
-/** Runs `steps` on `spec`. Throws RunSpecError (input), std::invalid_argument (solver options). */
+/** Runs `steps` on `spec`, stopping early with `cancelled` set when spec.cancel says so. Throws RunSpecError
+ *  (input), std::invalid_argument (solver options). */
 RunResults RunPipeline(const RunSpec& spec, const std::vector<std::unique_ptr<RunStep>>& steps,
                        const RunProgress& progress = {});
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "planner/cancel.h"
 #include "planner/run_pipeline.h"
 
 namespace srsplan::planner {
@@ -58,6 +59,7 @@ class Q0SearchStep final : public RunStep {
     for (std::size_t i = 0; i < results->solvers_run.size(); ++i) {
       SolverRunSpec& entry = results->solvers_run[i];
       if (!entry.q0_auto) continue;
+      if (CancelRequested(spec.cancel)) return;
       if (!results->world) {
         throw RunSpecError("solvers." + entry.label + ".q0", "auto needs a scene: section (the clearance it maximises)");
       }
@@ -79,6 +81,7 @@ class ClearanceStep final : public RunStep {
     auto ws = results->world->MakeWorkspace();
     std::vector<Eigen::VectorXd> qs;
     for (SolverOutcome& o : results->solvers) {
+      if (CancelRequested(spec.cancel)) return;
       if (progress) progress("clearance", o.label, 0, 1);
       qs.clear();
       for (const auto& p : o.solution.points) qs.push_back(p.q);

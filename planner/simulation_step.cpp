@@ -2,6 +2,8 @@
 
 #include <variant>
 
+#include "planner/cancel.h"
+
 namespace srsplan::planner {
 namespace {
 
@@ -36,6 +38,7 @@ class SimulationStep final : public RunStep {
       geometry = own.get();
     }
     for (SolverOutcome& outcome : results->solvers) {
+      if (CancelRequested(spec.cancel)) return;
       if (progress) progress("simulate", outcome.label, 0, 1);
       physics::ScrewSimulationInput input =
           MakeScrewSimulationInput(spec, sim, gripper, bolt, *geometry, outcome.solution);

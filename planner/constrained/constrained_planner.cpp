@@ -24,6 +24,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "planner/cancel.h"
+
 namespace srsplan::planner {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -256,6 +258,7 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::kInvalidStart: return "invalid_start";
     case PlanStatus::kInvalidGoal: return "invalid_goal";
     case PlanStatus::kInvalidInput: return "invalid_input";
+    case PlanStatus::kCancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -397,9 +400,21 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
                                               return ++*count > cap;
                                             }));
   }
+  if (request.cancel) {
+    const std::atomic<bool>* cancel = request.cancel;
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([cancel] {
+                                              return CancelRequested(cancel);
+                                            }));
+  }
   const ob::PlannerStatus status = ss.solve(ptc);
   const auto t_plan = Clock::now();
   out.timings.planning_s = Seconds(t_setup, t_plan);
+  if (CancelRequested(request.cancel)) {
+    out.status = PlanStatus::kCancelled;
+    out.message = "cancelled";
+    out.timings.total_s = Seconds(t_begin, Clock::now());
+    return out;
+  }
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
     out.status = PlanStatus::kNotSolved;
     out.message = std::string("the planner ended with ") + status.asString();

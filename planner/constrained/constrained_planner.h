@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -57,6 +58,9 @@ struct PlanRequest {
   bool simplify{true};
   /** Projection call timings kept per run for percentiles (the first this many calls). */
   int max_timed_calls{200000};
+  /** Cancellation hook (planner/cancel.h): once the flag is true the search ends at its next check of the
+   *  termination condition and Plan returns kCancelled. Null = never. */
+  const std::atomic<bool>* cancel{nullptr};
 };
 
 enum class PlanStatus {
@@ -66,6 +70,7 @@ enum class PlanStatus {
   kInvalidStart,  ///< the start violates the constraint, the limits or is in collision
   kInvalidGoal,   ///< the same for the goal
   kInvalidInput,  ///< bad sizes, an unknown planner, a constraint ValidateToolConstraint rejects
+  kCancelled,     ///< the request's cancel flag ended the search (no path)
 };
 const char* to_string(PlanStatus status);
 
