@@ -30,6 +30,9 @@ add_library(srsplan_app_core STATIC
   robot_args.cpp
   yaml_reader.cpp
   scenario_loader.cpp
+  interrupt.cpp
+  results_marker.cpp
+  run_inputs.cpp
   staged_directory.cpp
   run_results.cpp
   gnuplot_plots.cpp
@@ -46,7 +49,8 @@ target_include_directories(srsplan_app_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(srsplan_app_core PUBLIC srsplan::plan_bench srsplan::ik srsplan::scene srsplan::planner srsplan::bench
                                               nlohmann_json::nlohmann_json CLI11::CLI11
                                        PRIVATE yaml-cpp)
-target_compile_definitions(srsplan_app_core PUBLIC SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(srsplan_app_core PUBLIC SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                           PRIVATE SRSPLAN_VERSION="${PROJECT_VERSION}")
 srsplan_warnings(srsplan_app_core)
 
 add_executable(srsplan main.cpp)

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_file.h"
+#include "app/interrupt.h"
 #include "app/machine_info.h"
 #include "app/scenario_loader.h"
 #include "planner/random_scene.h"
@@ -41,6 +42,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   planner::RunSpec spec = s.spec;  // the scene's own obstacles stay; random ones are added per scene
   if (!spec.scene) spec.scene = planner::SceneSpec{};
   spec.scene->world.self_collision.enabled = false;  // the statistic is about obstacles, not self-contact
+  spec.cancel = InterruptFlag();
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
 
   // The paths that do not depend on the scene are solved once.
@@ -62,6 +64,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
   fixed_results.solvers_run = fixed;
   fixed_results.q0_searches.resize(fixed.size());
   planner::MakeSolveStep()->Run(spec, &fixed_results, {});
+  ThrowIfInterrupted();  // the steps stop early on it; their partial results are not used
 
   std::vector<Tally> tallies;
   int short_placements = 0;  // obstacles that found no free place (RandomSceneOptions::max_draws)
@@ -89,6 +92,7 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     planner::MakeSolveStep()->Run(scene_spec, &r, {});
     for (const auto& o : fixed_results.solvers) r.solvers.push_back(o);
     planner::MakeClearanceStep()->Run(scene_spec, &r, {});
+    ThrowIfInterrupted();
     for (auto& t : tallies) {
       for (const auto& o : r.solvers) {
         if (o.label != t.label) continue;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_file.h"
+#include "app/interrupt.h"
 #include "app/machine_info.h"
 #include "ik/solver_registry.h"
 #include "bench/ik_benchmark.h"
@@ -83,7 +84,9 @@ int RunBenchIk(const BenchIkArgs& args) {
     p.attempts += st.q0_attempts;
     ++p.cases[st.g_case];
   };
+  config.cancel = InterruptFlag();
   const IkBenchmarkReport report = RunIkBenchmark(model, pointers, config);
+  if (report.cancelled) throw Interrupted{};
   const std::string machine = MachineDescription();
 
   std::printf("machine: %s\n", machine.c_str());

@@ -1,5 +1,6 @@
 // srsplan: repeatable, collision-aware motion of 7-DOF SRS arms. Maps errors to exit codes:
-// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error.
+// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error, 130 / 143 interrupted by
+// SIGINT / SIGTERM (app/interrupt.h).
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -8,9 +9,11 @@
 
 #include "app/bench_clearance_command.h"
 #include "app/bench_ik_command.h"
+#include "app/interrupt.h"
 #include "app/model_command.h"
 #include "app/plan_command.h"
 #include "app/report.h"
+#include "app/results_marker.h"
 #include "app/run_command.h"
 #include "app/scenario_loader.h"
 #include "ik/solver_registry.h"
@@ -38,7 +41,16 @@ std::string DefaultList() {
 
 }  // namespace
 
+// The exit code of an interrupted command, with a line saying what is left.
+int ExitInterrupted(bool finished) {
+  std::fprintf(stderr, "srsplan: interrupted (%s) %s\n", srsplan::app::InterruptSignalName(),
+               finished ? "after the command had finished: its output is complete"
+                        : "and stopped: nothing of this run is left, earlier results are untouched");
+  return srsplan::app::InterruptExitCode();
+}
+
 int main(int argc, char** argv) {
+  srsplan::app::InstallInterruptHandlers();
   CLI::App app{"srsplan: repeatable, collision-aware motion of 7-DOF SRS arms"};
   app.require_subcommand(1);
 
@@ -129,17 +141,21 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
+  run.command_line = srsplan::app::QuotedCommandLine(argc, argv);
   try {
-    if (bench_ik_cmd->parsed()) return srsplan::app::RunBenchIk(bench_ik);
-    if (bench_clearance_cmd->parsed()) return srsplan::app::RunBenchClearance(bench_clearance);
-    if (bench_plan_cmd->parsed()) return srsplan::app::RunBenchPlan(bench_plan);
-    if (run_cmd->parsed()) return srsplan::app::RunScenario(run);
-    if (model_cmd->parsed()) return srsplan::app::RunModel(model);
-    if (report_cmd->parsed()) return srsplan::app::RunReport(report_dir);
-    if (reference_cmd->parsed()) {
-      std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
-      return 0;
-    }
+    int code = 0;
+    if (bench_ik_cmd->parsed()) code = srsplan::app::RunBenchIk(bench_ik);
+    if (bench_clearance_cmd->parsed()) code = srsplan::app::RunBenchClearance(bench_clearance);
+    if (bench_plan_cmd->parsed()) code = srsplan::app::RunBenchPlan(bench_plan);
+    if (run_cmd->parsed()) code = srsplan::app::RunScenario(run);
+    if (model_cmd->parsed()) code = srsplan::app::RunModel(model);
+    if (report_cmd->parsed()) code = srsplan::app::RunReport(report_dir);
+    if (reference_cmd->parsed()) std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
+    // A signal that arrived once the results were moved into place (the commit holds signals back).
+    if (srsplan::app::InterruptRequested()) return ExitInterrupted(true);
+    return code;
+  } catch (const srsplan::app::Interrupted&) {
+    return ExitInterrupted(false);
   } catch (const srsplan::ModelError& e) {
     std::fprintf(stderr, "srsplan: error: %s\n", e.what());
     return 1;

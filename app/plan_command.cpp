@@ -13,9 +13,11 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot_plots.h"
+#include "app/interrupt.h"
 #include "app/machine_info.h"
 #include "app/report.h"
 #include "app/run_results.h"
+#include "app/run_inputs.h"
 #include "app/staged_directory.h"
 #include "bench/plan_benchmark.h"
 #include "planner/constrained/constrained_planner.h"
@@ -186,7 +188,11 @@ double Quantile(std::vector<double> v, double p) {
 }  // namespace
 
 int RunPlanScenario(const Scenario& s, const RunArgs& args) {
-  const planner::PlanTaskSpec task = ResolvedTask(s);
+  // The results folder first: every check of --out comes before any work.
+  const std::string out = args.out.empty() ? (fs::path("results") / s.name).string() : args.out;
+  StagedDirectory staged(out, args.force, RunInputs(s), args.command_line);
+  planner::PlanTaskSpec task = ResolvedTask(s);
+  task.request.cancel = InterruptFlag();
   const SceneWorld w = MakeWorld(s);
   const planner::ConstrainedPlanner cp(*s.model, w.world.get());
   const planner::ToolConstraintFunction f(*s.model, task.request.constraint);
@@ -198,12 +204,11 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
     request.projection = p;
     if (show_progress) std::fprintf(stderr, "planning with %s ...\n", planner::to_string(p));
     planner::PlanResult r = cp.Plan(request);
+    ThrowIfInterrupted();
     ThrowIfBadEnds(s, r);
     results.emplace_back(planner::to_string(p), std::move(r));
   }
 
-  const std::string out = args.out.empty() ? (fs::path("results") / s.name).string() : args.out;
-  StagedDirectory staged(out, args.force);
   const fs::path dir = staged.path();
   nlohmann::json j;
   j["scenario"] = s.name;
@@ -270,6 +275,7 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
   } catch (const std::exception& e) {
     warning += (warning.empty() ? "" : "; ") + std::string("no report.html: ") + e.what();
   }
+  ThrowIfInterrupted();
   staged.Commit();
 
   std::printf("scenario %s (%s): plan, %s, seed %u, tolerance %g\n", s.name.c_str(), s.file.c_str(),
@@ -326,11 +332,13 @@ int RunBenchPlan(const BenchPlanArgs& args) {
     o.planners.push_back(name);
   }
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
+  o.cancel = InterruptFlag();
   std::printf("bench plan %s: runs %d", s.name.c_str(), o.runs);
   if (o.rrtconnect_runs) std::printf(" (RRTConnect %d)", *o.rrtconnect_runs);
   std::printf(", time limit %g s, tolerance %g (newton at OMPL's %g), seeds from %u\n", o.time_limit_s,
               c.constraint.tolerance, planner::OmplDefaultProjectionTolerance(), o.first_seed);
   const auto cells = bench::RunPlanBenchmark(*s.model, w.world.get(), c, o, progress ? &std::cerr : nullptr);
+  ThrowIfInterrupted();
   std::ostringstream table;
   bench::PrintPlanTable(cells, table);
   std::fputs(table.str().c_str(), stdout);

@@ -13,9 +13,11 @@
 
 #include "app/atomic_file.h"
 #include "app/gnuplot_plots.h"
+#include "app/interrupt.h"
 #include "app/machine_info.h"
 #include "app/report.h"
 #include "app/run_results.h"
+#include "app/run_inputs.h"
 #include "app/scenario_loader.h"
 #include "app/staged_directory.h"
 #include "planner/path_runner.h"
@@ -75,7 +77,9 @@ planner::RunResults Solve(const Scenario& s, bool show_progress) {
     };
   }
   try {
-    return planner::RunPipeline(s.spec, planner::DefaultRunSteps(), progress);
+    planner::RunResults results = planner::RunPipeline(s.spec, planner::DefaultRunSteps(), progress);
+    if (results.cancelled) throw Interrupted{};
+    return results;
   } catch (const planner::RunSpecError& e) {
     throw ScenarioError(s.file + ": " + e.field() + ": " + e.what());
   }
@@ -223,13 +227,15 @@ int RunScenario(const RunArgs& args) {
   load.set = args.set;
   load.solvers = SplitSolverLabels(args.solvers);
   load.simulate = args.simulate;
-  const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
+  ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
+  ThrowIfInterrupted();
   if (!plan.sweep && plan.runs.front().plan) return RunPlanScenario(plan.runs.front(), args);
-  for (const Scenario& s : plan.runs) {
+  for (Scenario& s : plan.runs) {
     if (s.plan) throw ScenarioError(s.file + ": task.kind: a sweep cannot run plan scenarios");
+    s.spec.cancel = InterruptFlag();
   }
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
-  StagedDirectory staged(out, args.force);
+  StagedDirectory staged(out, args.force, RunInputs(plan), args.command_line);
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
   const std::string machine = MachineDescription();
 
@@ -241,6 +247,7 @@ int RunScenario(const RunArgs& args) {
     results.push_back(Solve(s, show_progress));
     const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
     nlohmann::json metrics = WriteRun(s, results.back(), dir, machine);
+    ThrowIfInterrupted();
     if (s.plots) plot_dirs.push_back(dir);
     run_dirs.push_back(dir);
     if (plan.sweep) {
@@ -276,6 +283,7 @@ int RunScenario(const RunArgs& args) {
       warnings.push_back(std::string("no report.html: ") + e.what());
     }
   }
+  ThrowIfInterrupted();  // gnuplot and the reports take a while: the last point to stop before the commit
   staged.Commit();
 
   std::printf("scenario %s (%s)\n", plan.name.c_str(), plan.file.c_str());

@@ -14,6 +14,8 @@ struct RunArgs {
   std::string solvers;
   /** FIELD=VALUE overrides of the scenario (see scenario_loader.h). */
   std::vector<std::string> set;
+  /** The command line, for the results marker (results_marker.h). */
+  std::string command_line;
   bool force{false};
   bool quiet{false};
   /** Play every solver's trajectory in the physics world (as `simulate: {enabled: true}`). */

@@ -35,6 +35,8 @@ struct Scenario {
   /** Sub-folder of the results in a sweep ("" for a single run). */
   std::string run_name;
   RobotArgs robot;
+  /** The file of `scene_file`, resolved; empty when the scene (if any) is written in the scenario. */
+  std::string scene_file;
   /** The loaded robot; its address is stable (spec.model points at it). */
   std::unique_ptr<const RobotModel> model;
   planner::RunSpec spec;

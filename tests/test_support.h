@@ -2,6 +2,7 @@
 // random joint vectors. Not part of any library.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,6 +89,34 @@ class ScopedTempDir {
  private:
   std::filesystem::path path_;
 };
+
+/** Everything under `dir` (hidden entries included, links not followed): one line per entry with its
+ *  relative path, type, permission bits and its bytes (a file's contents, a link's target), sorted.
+ *  Two equal snapshots mean the tree is byte-for-byte the same. */
+inline std::string TreeSnapshot(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> lines;
+  auto mode = [](const fs::file_status& st) { return std::to_string(static_cast<unsigned>(st.permissions()) & 07777u); };
+  lines.push_back(". dir " + mode(fs::symlink_status(dir)));
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    const fs::file_status st = fs::symlink_status(it->path());
+    const std::string name = fs::relative(it->path(), dir).string();
+    if (fs::is_symlink(st)) {
+      lines.push_back(name + " link -> " + fs::read_symlink(it->path()).string());
+    } else if (fs::is_directory(st)) {
+      lines.push_back(name + " dir " + mode(st));
+    } else {
+      std::ifstream in(it->path(), std::ios::binary);
+      std::stringstream bytes;
+      bytes << in.rdbuf();
+      lines.push_back(name + " file " + mode(st) + " " + std::to_string(bytes.str().size()) + " bytes: " + bytes.str());
+    }
+  }
+  std::sort(lines.begin(), lines.end());
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
 
 /** What a run of the srsplan program printed and returned. */
 struct CliRun {
