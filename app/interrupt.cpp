@@ -32,6 +32,7 @@ void InstallInterruptHandlers() {
   sigemptyset(&action.sa_mask);
   sigaddset(&action.sa_mask, SIGINT);
   sigaddset(&action.sa_mask, SIGTERM);
+  action.sa_flags = SA_RESTART;  // system calls under way resume: the flag is read at the next safe point
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

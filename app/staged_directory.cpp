@@ -92,13 +92,15 @@ std::string WhyNotReplaceable(const fs::path& target, const std::vector<std::str
   const auto status = fs::symlink_status(target, ec);
   if (fs::is_symlink(status)) return "is a symbolic link, not a srsplan results folder; remove it yourself or choose another --out";
   if (!fs::is_directory(status)) return "exists and is not a folder";
-  const fs::path abs = Absolute(target);
-  for (fs::path p = abs.parent_path(); p.has_relative_path(); p = p.parent_path()) {
-    if (HasResultsMarker(p)) {
-      return "is inside the srsplan results folder '" + p.string() + "'; replace that one or choose another --out";
+  if (!HasResultsMarker(target)) {
+    // A sweep's sub-folder: part of the results above it, not results of its own.
+    for (fs::path p = Absolute(target).parent_path(); p.has_relative_path(); p = p.parent_path()) {
+      if (HasResultsMarker(p)) {
+        return "is inside the srsplan results folder '" + p.string() + "'; replace that one or choose another --out";
+      }
     }
+    return "not a srsplan results folder; remove it yourself or choose another --out";
   }
-  if (!HasResultsMarker(target)) return "not a srsplan results folder; remove it yourself or choose another --out";
   const std::vector<fs::path> targets = Spellings(target);
   for (const auto& input : inputs) {
     if (input.empty()) continue;

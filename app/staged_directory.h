@@ -53,7 +53,8 @@ class StagedDirectory {
 };
 
 /** Why `target` may not be replaced by a run reading `inputs` ("" when it may): it is a link, not a
- *  folder, has no results marker, lies inside another results folder, or is or holds one of the inputs. */
+ *  folder, has no results marker (when it lies inside a results folder, the message says so), or is or
+ *  holds one of the inputs. */
 std::string WhyNotReplaceable(const std::filesystem::path& target, const std::vector<std::string>& inputs);
 
 }  // namespace srsplan::app

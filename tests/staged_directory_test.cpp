@@ -197,6 +197,10 @@ TEST(StagedDirectory, ReplaceRefusesALinkAFileAndAFolderInsideResults) {
   EXPECT_THAT(RefusalOf(tmp / "results" / "inner"),
               HasSubstr("inner: is inside the srsplan results folder '" + (tmp / "results").string() + "'"));
   EXPECT_EQ(TreeSnapshot(tmp.path()), before);
+  // Results written inside results are results of their own: replaced.
+  WriteResults(tmp / "results" / "nested", "a.txt", "a");
+  WriteResults(tmp / "results" / "nested", "b.txt", "b", true);
+  EXPECT_EQ(Entries(tmp / "results" / "nested"), (std::vector<std::string>{kResultsMarkerFile, "b.txt"}));
 }
 
 // A results folder that is or holds an input of the run (the scenario, the URDF, a mesh, a scene file, a
