@@ -12,6 +12,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SRSPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRSPLAN_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# libFuzzer targets (tests/fuzz): needs clang, with -fsanitize=fuzzer-no-link (and the sanitizers) in
+# CMAKE_CXX_FLAGS so that the libraries carry the coverage the fuzzer follows (tools/fuzz.sh configures it).
+option(SRSPLAN_FUZZ "Link the fuzz targets with libFuzzer and run them under CTest (clang only)" OFF)
+if(SRSPLAN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SRSPLAN_FUZZ needs clang (libFuzzer): install the Debian packages 'clang-14' and "
+                      "'libclang-rt-14-dev' and configure with -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
 
 # Every dependency comes from Debian's archive; a missing one names its package.
 macro(srsplan_require pkg debian)

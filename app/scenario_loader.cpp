@@ -1144,7 +1144,9 @@ const Section<RunBuild>& OutputsSection() {
 void LoadTheRobot(Ctx& ctx, RunBuild* b) {
   Scenario& s = *b->s;
   try {
-    s.model = std::make_unique<const RobotModel>(LoadRobot(s.robot, RobotArgsContext::kScenarioFile));
+    s.model = std::make_unique<const RobotModel>(b->options && b->options->load_robot
+                                                     ? b->options->load_robot(s.robot)
+                                                     : LoadRobot(s.robot, RobotArgsContext::kScenarioFile));
   } catch (const ModelError& e) {
     ctx.doc.Fail("robot.urdf", e.what());
   }

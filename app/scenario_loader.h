@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,6 +64,9 @@ struct LoadOptions {
   std::vector<std::string> solvers;
   /** Play every solver's trajectory in the physics world (`--simulate`), whatever `simulate.enabled` says. */
   bool simulate{false};
+  /** How the robot is loaded; empty = LoadRobot(args, RobotArgsContext::kScenarioFile). A caller loading
+   *  many files with one robot (the scenario fuzz target) hands in a cache. Throws ModelError. */
+  std::function<RobotModel(const RobotArgs&)> load_robot;
 };
 
 /** Loads, validates and resolves `path` (robot loaded, joints mapped). Throws ScenarioError. */

@@ -54,7 +54,11 @@ bool IsPlainScalar(const YAML::Node& node) { return node.IsDefined() && node.IsS
 
 YAML::Node Child(const YAML::Node& node, const std::string& key) {
   const YAML::Node& c = node;  // const access never inserts
-  return node.IsMap() ? YAML::Node(c[key]) : YAML::Node();
+  if (!node.IsMap()) return YAML::Node();
+  const YAML::Node value = c[key];
+  // A missing key gives yaml-cpp's invalid node, on which IsMap() and the like throw InvalidNode (which
+  // then escaped without a file or field): an undefined node instead.
+  return value.IsDefined() ? value : YAML::Node(YAML::NodeType::Undefined);
 }
 
 bool Has(const YAML::Node& node, const std::string& key) { return Child(node, key).IsDefined(); }

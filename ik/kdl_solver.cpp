@@ -111,7 +111,12 @@ void KdlSolver::Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const Eige
   result->q.resize(n);
   for (int i = 0; i < n; ++i) result->q[i] = ws.q_out(static_cast<unsigned>(i));
   result->iterations = ws.fk.calls;
-  if (rc >= 0 && result->q.allFinite()) {
+  if (rc >= 0 && result->q.allFinite() && !model_.WithinLimits(result->q)) {
+    // KDL's joint-limited solver clamps its steps, but returns a seed outside the limits that already
+    // meets eps as it is: not an answer inside the limits.
+    result->status = IkStatus::kNoCandidateInLimits;
+    result->reason = "KDL stopped outside the joint limits (the seed lies outside them and already meets eps)";
+  } else if (rc >= 0 && result->q.allFinite()) {
     result->status = IkStatus::kSolved;
     result->reason = "";
   } else {

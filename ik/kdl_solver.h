@@ -18,7 +18,7 @@ struct KdlSolverOptions {
  * The KDL baseline: orocos-kdl's joint-limited Newton-Raphson solver (ChainIkSolverPos_NR_JL with
  * ChainIkSolverVel_pinv) on a chain built by kdl_parser from the model's URDF, seeded with theta_init.
  * Its own success criterion: every component of the twist between the reached and the desired frame
- * below eps. `iterations` counts KDL's FK evaluations, one per Newton step. The model must outlive the
+ * below eps, inside the joint limits (a seed outside them that already meets eps is kNoCandidateInLimits). `iterations` counts KDL's FK evaluations, one per Newton step. The model must outlive the
  * solver.
  */
 class KdlSolver final : public IkSolver {

@@ -303,6 +303,39 @@ std::optional<std::string> FindXacroUse(const tinyxml2::XMLDocument& doc) {
   return std::nullopt;
 }
 
+// Joints that do not form a tree: a link that is its own parent, the child of two joints, or on a loop.
+// urdfdom rejects these too, but only after linking the links into a cycle of shared pointers that is
+// never freed (found by the URDF fuzz target under LeakSanitizer), so they are refused here first.
+std::optional<std::string> FindJointTreeError(const tinyxml2::XMLElement& robot) {
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child link -> (parent link, joint)
+  auto link_of = [](const tinyxml2::XMLElement* joint, const char* end) -> std::string {
+    const tinyxml2::XMLElement* e = joint->FirstChildElement(end);
+    const char* link = e ? e->Attribute("link") : nullptr;
+    return link ? link : "";
+  };
+  for (const tinyxml2::XMLElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string name = j->Attribute("name") ? j->Attribute("name") : "";
+    const std::string parent = link_of(j, "parent"), child = link_of(j, "child");
+    if (parent.empty() || child.empty()) continue;  // urdfdom names what is missing
+    if (parent == child) return "joint '" + name + "' connects link '" + child + "' to itself";
+    const auto [it, inserted] = parent_of.emplace(child, std::make_pair(parent, name));
+    if (!inserted) {
+      return "link '" + child + "' is the child of two joints, '" + it->second.second + "' and '" + name +
+             "' (the links of a URDF form a tree)";
+    }
+  }
+  for (const auto& [start, up] : parent_of) {
+    std::string link = up.first;
+    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
+      if (link == start) return "the joints form a loop through link '" + start + "' (the links of a URDF form a tree)";
+      const auto next = parent_of.find(link);
+      if (next == parent_of.end()) break;
+      link = next->second.first;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const RobotModelOptions& options) {
@@ -343,6 +376,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& urdf_xml, const std::st
   if (!doc.RootElement() || std::string(doc.RootElement()->Name()) != "robot") {
     throw ModelError(source_name + ": not a URDF: the root element must be <robot>");
   }
+  if (const auto loop = FindJointTreeError(*doc.RootElement())) throw ModelError(source_name + ": " + *loop);
   std::string messages;
   urdf::ModelInterfaceSharedPtr urdf = internal::ParseUrdf(urdf_xml, &messages);
   if (!urdf) {

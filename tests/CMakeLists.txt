@@ -19,3 +19,6 @@ target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_TEST_OUTPUT_DIR="${CMAK
 # The CLI tests run the srsplan binary.
 add_dependencies(srsplan_tests srsplan)
 gtest_discover_tests(srsplan_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+
+# The fuzz targets, their corpus replays and (SRSPLAN_FUZZ=ON) their bounded libFuzzer runs.
+add_subdirectory(fuzz)

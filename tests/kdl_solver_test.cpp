@@ -109,6 +109,23 @@ TEST(KdlSolver, SeedAtTheAnswerSolvesImmediately) {
   EXPECT_LE(result.iterations, 2);
 }
 
+// Found by the IK fuzz target: a seed outside the limits that already meets eps came back "solved" as it
+// was. kSolved promises joints inside the limits.
+TEST(KdlSolver, ASeedOutsideTheLimitsIsNotASolution) {
+  const KdlSolver solver(Iiwa());
+  Eigen::VectorXd q(7);
+  q << 0.4, -0.3, 0.2, 1.1, -0.5, -2.6, 0.1;  // joint 6 beyond its -2.0944 rad limit
+  ASSERT_FALSE(Iiwa().WithinLimits(q));
+  const IkResult result = solver.Solve(ForwardKinematics(Iiwa(), q), q);
+  EXPECT_EQ(result.status, IkStatus::kNoCandidateInLimits);
+  EXPECT_THAT(result.reason, HasSubstr("outside the joint limits"));
+  // The same target from a seed inside the limits is solved inside them.
+  Eigen::VectorXd inside = q;
+  inside[5] = -2.0;
+  const IkResult from_inside = solver.Solve(ForwardKinematics(Iiwa(), q), inside);
+  if (from_inside.solved()) EXPECT_TRUE(Iiwa().WithinLimits(from_inside.q));
+}
+
 TEST(KdlSolver, IterationCapGivesNoConvergence) {
   const KdlSolver solver(Iiwa());
   Eigen::VectorXd q(7);

@@ -282,6 +282,29 @@ TEST(RobotModel, InvalidUrdfCarriesUrdfdomsReason) {
   EXPECT_THAT(message, AllOf(HasSubstr("orphan.urdf"), HasSubstr("invalid URDF"), HasSubstr("iiwa_link_9")));
 }
 
+// Joints that do not form a tree are refused by name before urdfdom sees them (found by the URDF fuzz
+// target: urdfdom leaked the links it had linked into a cycle).
+TEST(RobotModel, JointsThatDoNotFormATreeAreNamed) {
+  ScopedTempDir dir("urdf");
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases{
+      {R"(<child link="iiwa_link_2"/>)", R"(<child link="iiwa_link_1"/>)",
+       "link 'iiwa_link_1' is the child of two joints, 'iiwa_joint_1' and 'iiwa_joint_2' (the links of a URDF form a tree)"},
+      {R"(<child link="iiwa_link_4"/>)", R"(<child link="iiwa_link_2"/>)",
+       "link 'iiwa_link_2' is the child of two joints, 'iiwa_joint_2' and 'iiwa_joint_4'"},
+      {R"(<parent link="iiwa_link_2"/>)", R"(<parent link="iiwa_link_3"/>)", "joint 'iiwa_joint_3' connects link 'iiwa_link_3' to itself"},
+      {R"(<parent link="iiwa_link_0"/>)", R"(<parent link="iiwa_link_4"/>)",
+       "the joints form a loop through link 'iiwa_link_"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.message);
+    EXPECT_THAT(LoadErrorOf(dir, "loop.urdf", ReplaceOnce(IiwaText(), c.from, c.to)),
+                AllOf(HasSubstr((dir / "loop.urdf").string() + ": "), HasSubstr(c.message)));
+  }
+}
+
 TEST(RobotModel, MissingMeshNamesTheLinkAndTheUri) {
   ScopedTempDir dir("urdf");
   const std::string uri = "package://iiwa14_description/meshes/collision/link_3_missing.stl";

@@ -282,6 +282,8 @@ TEST_F(LoaderTest, EveryMistakeNamesTheFileTheFieldAndWhatWasExpected) {
       {"unknown solver", Robot() + init + "solvers: {fancy: {}}\ntask: {kind: circle, radius_m: 0.1}\n",
        "circle.yaml: solvers.fancy: unknown solver 'fancy' (expected one of: kdl,"},
       {"no solvers", Robot() + init + "task: {kind: circle, radius_m: 0.1}\n", "circle.yaml: solvers: missing"},
+      // Found by the scenario fuzz target: yaml-cpp's InvalidNode escaped without file or field.
+      {"no task", base, "circle.yaml: task: missing (expected a map with kind: "},
       {"option of another solver", Robot() + init + "solvers: {kdl: {timeout_ms: 5}}\ntask: {kind: circle, radius_m: 0.1}\n",
        "solvers.kdl.timeout_ms: unknown key (expected one of: solver, max_iterations, eps)"},
       {"solve type against the name", Robot() + init +

@@ -23,6 +23,7 @@ packages=(
   libjs-three                       # three.js, inlined into report.html (the 3D replay)
   chromium                          # headless browser of the report's CTest (tests/report_browser_test.cpp)
   libpng-dev                        # that test decodes chromium's screenshot
+  clang-14 libclang-rt-14-dev       # the fuzz targets: clang's libFuzzer and sanitizer runtimes (tools/fuzz.sh)
 )
 
 missing=()
