@@ -55,6 +55,7 @@ add_subdirectory(ik)
 add_subdirectory(scene)
 add_subdirectory(planner)
 add_subdirectory(planner/constrained)
+add_subdirectory(planner/scenario)
 add_subdirectory(bench)
 add_subdirectory(app)
 

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
-#include "app/machine_info.h"
-#include "app/scenario_loader.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/machine_info.h"
+#include "planner/scenario/scenario_loader.h"
 #include "planner/random_scene.h"
 #include "planner/run_pipeline.h"
 #include "scene/query_timing.h"

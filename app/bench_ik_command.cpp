@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
-#include "app/machine_info.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/machine_info.h"
 #include "ik/solver_registry.h"
 #include "bench/ik_benchmark.h"
 #include "ik/srs_solver.h"

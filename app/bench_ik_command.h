@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 namespace srsplan::app {
 

@@ -12,7 +12,7 @@
 #include "app/plan_command.h"
 #include "app/report.h"
 #include "app/run_command.h"
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
 #include "ik/robot_model.h"
 

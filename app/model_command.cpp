@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
+#include "planner/scenario/atomic_file.h"
 #include "ik/package_path.h"
 #include "ik/srs_structure.h"
 #include "scene/mesh_loader.h"

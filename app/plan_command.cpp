@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
-#include "app/atomic_file.h"
-#include "app/gnuplot_plots.h"
-#include "app/machine_info.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/gnuplot_plots.h"
+#include "planner/scenario/machine_info.h"
 #include "app/report.h"
-#include "app/run_results.h"
-#include "app/staged_directory.h"
+#include "planner/scenario/results_writer.h"
+#include "planner/scenario/staged_directory.h"
 #include "bench/plan_benchmark.h"
 #include "planner/constrained/constrained_planner.h"
 #include "ik/statistics.h"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "app/run_command.h"
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 
 namespace srsplan::app {
 

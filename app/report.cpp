@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
+#include "planner/scenario/atomic_file.h"
 #include "app/base64.h"
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 #include "ik/ik_solver.h"
 #include "ik/kinematics.h"
 #include "ik/robot_model.h"

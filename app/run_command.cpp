@@ -11,13 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
-#include "app/gnuplot_plots.h"
-#include "app/machine_info.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/gnuplot_plots.h"
+#include "planner/scenario/machine_info.h"
 #include "app/report.h"
-#include "app/run_results.h"
-#include "app/scenario_loader.h"
-#include "app/staged_directory.h"
+#include "planner/scenario/results_writer.h"
+#include "planner/scenario/scenario_loader.h"
+#include "planner/scenario/staged_directory.h"
 #include "planner/path_runner.h"
 
 namespace srsplan::app {

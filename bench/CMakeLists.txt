@@ -32,6 +32,6 @@ endif()
 
 # The physics check of the screw scenario per solver and constraint solver, and where the step time goes.
 add_executable(srsplan_physics_benchmark physics_benchmark.cpp)
-target_link_libraries(srsplan_physics_benchmark PRIVATE srsplan_app_core srsplan::planner srsplan::physics)
+target_link_libraries(srsplan_physics_benchmark PRIVATE srsplan::scenario srsplan::planner srsplan::physics)
 target_compile_definitions(srsplan_physics_benchmark PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srsplan_warnings(srsplan_physics_benchmark)

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "planner/simulation_step.h"
 
 using namespace srsplan;

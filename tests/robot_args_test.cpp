@@ -1,6 +1,6 @@
 // Unit tests of app/robot_args: the advice added to robot errors names the option the user can set, in
 // the terms of where the robot came from (command line or scenario file).
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Unit tests of app/scenario_loader: the documented defaults, the joint conventions, sweeps, --set and
 // --solvers, and one asserted message for each kind of mistake in a file.
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // Unit tests of app/staged_directory: results appear whole or not at all.
-#include "app/staged_directory.h"
+#include "planner/scenario/staged_directory.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "app/run_results.h"
+#include "planner/scenario/results_writer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "app/robot_args.h"
-#include "app/scenario_error.h"
+#include "planner/scenario/robot_args.h"
+#include "planner/scenario/scenario_error.h"
 #include "ik/robot_model.h"
 #include "planner/constrained/plan_task.h"
 #include "planner/run_pipeline.h"

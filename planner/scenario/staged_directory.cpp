@@ -1,4 +1,4 @@
-#include "app/staged_directory.h"
+#include "planner/scenario/staged_directory.h"
 
 #include <algorithm>
 #include <stdexcept>

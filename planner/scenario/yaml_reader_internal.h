@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
 
-#include "app/scenario_error.h"
+#include "planner/scenario/scenario_error.h"
 
 namespace srsplan::app::internal {
 

@@ -1,4 +1,4 @@
-#include "app/machine_info.h"
+#include "planner/scenario/machine_info.h"
 
 #include <fstream>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "app/gnuplot_plots.h"
+#include "planner/scenario/gnuplot_plots.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "app/run_results.h"
+#include "planner/scenario/results_writer.h"
 
 namespace srsplan::app {
 

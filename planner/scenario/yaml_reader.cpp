@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "app/yaml_reader_internal.h"
+#include "planner/scenario/yaml_reader_internal.h"
 
 namespace srsplan::app::internal {
 

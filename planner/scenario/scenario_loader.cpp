@@ -1,5 +1,5 @@
 // Scenario files: the field table and the loader that reads it. Every yaml-cpp type stays in app/.
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "app/yaml_reader_internal.h"
+#include "planner/scenario/yaml_reader_internal.h"
 #include "ik/srs_structure.h"
 #include "planner/simulation_spec.h"
 #include "scene/collision_world.h"

@@ -1,4 +1,4 @@
-#include "app/atomic_file.h"
+#include "planner/scenario/atomic_file.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 #include "ik/package_path.h"
 
