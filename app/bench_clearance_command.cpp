@@ -18,6 +18,8 @@
 
 namespace srsplan::app {
 
+using namespace srsplan::scenario;  // the scenario library: loading, results files
+
 namespace {
 
 struct Tally {

@@ -7,7 +7,7 @@
 namespace srsplan::app {
 
 struct BenchIkArgs {
-  RobotArgs robot;
+  scenario::RobotArgs robot;
   int samples{10000};
   double tol{1e-5};
   unsigned long long seed{42};

@@ -18,7 +18,7 @@
 
 namespace {
 
-void AddRobotOptions(CLI::App* cmd, srsplan::app::RobotArgs* robot) {
+void AddRobotOptions(CLI::App* cmd, srsplan::scenario::RobotArgs* robot) {
   cmd->add_option("--urdf", robot->urdf, "Robot URDF (default: the bundled LBR iiwa 14 R820)");
   cmd->add_option("--base", robot->base_link, "Base link of the chain (default: the URDF's root)");
   cmd->add_option("--tip", robot->tip_link, "Tip link of the chain (default: the single leaf)");
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     if (model_cmd->parsed()) return srsplan::app::RunModel(model);
     if (report_cmd->parsed()) return srsplan::app::RunReport(report_dir);
     if (reference_cmd->parsed()) {
-      std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
+      std::fputs(srsplan::scenario::ScenarioReferenceMarkdown().c_str(), stdout);
       return 0;
     }
   } catch (const srsplan::ModelError& e) {

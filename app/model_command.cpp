@@ -17,6 +17,8 @@
 
 namespace srsplan::app {
 
+using namespace srsplan::scenario;  // the scenario library: loading, results files
+
 namespace {
 
 struct MeshReport {

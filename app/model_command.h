@@ -8,7 +8,7 @@ namespace srsplan::app {
 
 /** Arguments of `srsplan model`. */
 struct ModelArgs {
-  RobotArgs robot;
+  scenario::RobotArgs robot;
   /** Write the report as JSON to this file ("-" = standard output) instead of the table. */
   std::string json_path;
 };

@@ -24,6 +24,8 @@
 #include "scene/robot_geometry.h"
 
 namespace srsplan::app {
+
+using namespace srsplan::scenario;  // the scenario library: loading, results files
 namespace {
 
 namespace fs = std::filesystem;

@@ -16,7 +16,7 @@ namespace srsplan::app {
  * A start or goal that violates the constraint, lies outside the limits or in collision is an error
  * naming the file and field. Returns the exit code.
  */
-int RunPlanScenario(const Scenario& s, const RunArgs& args);
+int RunPlanScenario(const scenario::Scenario& s, const RunArgs& args);
 
 /** Arguments of `srsplan bench plan`. */
 struct BenchPlanArgs {

@@ -22,6 +22,11 @@
 
 namespace srsplan::app {
 
+using scenario::LoadRobot;
+using scenario::RobotArgs;
+using scenario::RobotArgsContext;
+using scenario::WriteFileAtomically;
+
 namespace report_assets {
 extern const std::string_view kThreeJs;
 extern const std::string_view kOrbitControlsJs;

@@ -22,6 +22,8 @@
 
 namespace srsplan::app {
 
+using namespace srsplan::scenario;  // the scenario library: loading, results files
+
 namespace fs = std::filesystem;
 
 namespace {

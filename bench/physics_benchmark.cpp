@@ -33,8 +33,8 @@ void Print(const std::string& label, const physics::ScrewSimulationResult& r) {
 
 int main(int argc, char** argv) {
   const std::string path = argc > 1 ? argv[1] : SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
-  app::ScenarioPlan plan = app::LoadScenarioPlan(path);
-  const app::Scenario& scenario = plan.runs.front();
+  scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(path);
+  const scenario::Scenario& scenario = plan.runs.front();
   planner::RunResults results = planner::RunPipeline(scenario.spec, planner::DefaultRunSteps());
   planner::SimulationSpec sim;
   sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";

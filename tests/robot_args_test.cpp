@@ -7,7 +7,7 @@
 
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 using ::testing::HasSubstr;
@@ -63,4 +63,4 @@ TEST(RobotArgs, AdviceForAnSrsOffsetNamesTheToleranceOption) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

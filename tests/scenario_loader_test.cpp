@@ -8,7 +8,7 @@
 
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 using srsplan::testing::ScopedTempDir;
@@ -403,4 +403,4 @@ TEST_F(LoaderTest, UnreadableFile) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -7,7 +7,7 @@
 
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -102,4 +102,4 @@ TEST(StagedDirectory, ReplaceKeepsTheOldFolderUntilCommit) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

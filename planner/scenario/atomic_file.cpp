@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
@@ -37,4 +37,4 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
   }
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

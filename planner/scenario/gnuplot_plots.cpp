@@ -10,7 +10,7 @@
 
 #include "planner/scenario/results_writer.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 namespace fs = std::filesystem;
 
@@ -219,4 +219,4 @@ PlotRun RunGnuplot(const fs::path& dir) {
   return run;
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

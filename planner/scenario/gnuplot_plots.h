@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /** What the figures of one run show. */
 struct PlotSpec {
@@ -36,4 +36,4 @@ struct PlotRun {
 /** Runs `gnuplot plots.gp` in `dir` (stdout and stderr to plots.log there, removed when empty). */
 PlotRun RunGnuplot(const std::filesystem::path& dir);
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

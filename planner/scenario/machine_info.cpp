@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 std::string MachineDescription() {
   std::string model = "unknown CPU";
@@ -39,4 +39,4 @@ std::vector<std::string> SplitSolverLabels(const std::string& list) {
   return out;
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /** "CPU model, N cores" of this machine, for benchmark reports. */
 std::string MachineDescription();
@@ -15,4 +15,4 @@ std::string LoadAverage();
  *  error naming the flag. */
 std::vector<std::string> SplitSolverLabels(const std::string& list);
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 namespace {
 
@@ -354,4 +354,4 @@ nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec) {
   return j;
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

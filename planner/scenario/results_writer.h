@@ -12,7 +12,7 @@
 #include "planner/path_runner.h"
 #include "planner/run_pipeline.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 using planner::SolverOutcome;
 
@@ -74,4 +74,4 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& result);
  *  restitution, margins, gripper and thread figures and the parts' files. */
 nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec);
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -2,7 +2,7 @@
 
 #include "ik/package_path.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 std::string RobotAdvice(ModelErrorKind kind, RobotArgsContext context) {
   const bool cli = context == RobotArgsContext::kCommandLine;
@@ -40,4 +40,4 @@ RobotModel LoadRobot(const RobotArgs& args, RobotArgsContext context) {
   }
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -4,7 +4,7 @@
 
 #include "ik/robot_model.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /** The robot options every command takes. */
 struct RobotArgs {
@@ -28,4 +28,4 @@ RobotModel LoadRobot(const RobotArgs& args, RobotArgsContext context = RobotArgs
 /** The advice LoadRobot adds to an error of `kind` in `context` ("" when there is none). */
 std::string RobotAdvice(ModelErrorKind kind, RobotArgsContext context);
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /** Raised for a scenario file that cannot be read or is invalid. The message names the file, the
  *  field and what was expected: `circle.yaml: task.radius_m: expected a positive number, got -0.1`. */
@@ -11,4 +11,4 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

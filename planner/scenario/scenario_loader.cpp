@@ -1,4 +1,4 @@
-// Scenario files: the field table and the loader that reads it. Every yaml-cpp type stays in app/.
+// Scenario files: the field table and the loader that reads it. Every yaml-cpp type stays in planner/scenario.
 #include "planner/scenario/scenario_loader.h"
 
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include "scene/motion_check.h"
 #include "scene/obstacle.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 namespace {
 
@@ -1441,4 +1441,4 @@ std::string ScenarioReferenceMarkdown() {
          Table({"field", "default", "meaning"}, sweep);
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -11,7 +11,7 @@
 #include "planner/constrained/plan_task.h"
 #include "planner/run_pipeline.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /**
  * @file
@@ -70,4 +70,4 @@ ScenarioPlan LoadScenarioPlan(const std::string& path, const LoadOptions& option
  *  tables generated from the field table). */
 std::string ScenarioReferenceMarkdown();
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 namespace fs = std::filesystem;
 
@@ -73,4 +73,4 @@ void StagedDirectory::Commit() {
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

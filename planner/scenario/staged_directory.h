@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
 /**
  * A results folder built in a hidden sibling (`.NAME.tmp-PID`) and renamed into place by Commit(), so
@@ -34,4 +34,4 @@ class StagedDirectory {
   std::vector<std::filesystem::path> created_parents_;
 };
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -12,7 +12,7 @@
 
 #include "planner/scenario/yaml_reader_internal.h"
 
-namespace srsplan::app::internal {
+namespace srsplan::scenario::internal {
 
 namespace fs = std::filesystem;
 
@@ -240,4 +240,4 @@ void ApplyOverride(YAML::Node root, const std::string& spec) {
   }
 }
 
-}  // namespace srsplan::app::internal
+}  // namespace srsplan::scenario::internal

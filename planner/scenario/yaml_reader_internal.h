@@ -1,6 +1,6 @@
 #pragma once
 // Reading YAML documents field by field with errors that name the file, the field and what was
-// expected. Internal to app/: every yaml-cpp type stays in app's scenario loading.
+// expected. Internal to planner/scenario: every yaml-cpp type stays in this library.
 
 #include <stdexcept>
 #include <string>
@@ -11,7 +11,7 @@
 
 #include "planner/scenario/scenario_error.h"
 
-namespace srsplan::app::internal {
+namespace srsplan::scenario::internal {
 
 /** Error context of one file; every reader throws ScenarioError. */
 class Doc {
@@ -65,4 +65,4 @@ YAML::Node ReadYaml(const std::string& path);
 /** Applies `--set FIELD=VALUE` (VALUE in YAML) to a document. */
 void ApplyOverride(YAML::Node root, const std::string& spec);
 
-}  // namespace srsplan::app::internal
+}  // namespace srsplan::scenario::internal
