@@ -7,7 +7,14 @@ add_library(srsplan_scenario
   machine_info.cpp
   robot_args.cpp
   yaml_reader.cpp
+  joint_fields.cpp
+  solvers_section.cpp
+  task_section.cpp
+  plan_section.cpp
+  scene_section.cpp
+  simulate_section.cpp
   scenario_loader.cpp
+  scenario_reference.cpp
   staged_directory.cpp
   results_writer.cpp
   gnuplot_plots.cpp
