@@ -110,7 +110,7 @@ void PrintClearanceTable(const planner::RunResults& results) {
              ": " + c.first_collision->link + " / " + c.first_collision->obstacle;
     }
     if (o.start_motion && o.start_motion->status == MotionStatus::kCollision) {
-      const auto [link, other] = CollidingPair(results, o.start_motion->at);
+      const auto [link, other] = planner::CollidingPair(results, o.start_motion->at);
       note += (note.empty() ? "" : "; ") + std::string("the move from the start collides: ") + link + " / " + other;
     }
     if (o.metrics.failures > 0) {

@@ -5,6 +5,8 @@ add_library(srsplan_planner
   path_runner.cpp
   path_metrics.cpp
   reach_check.cpp
+  run_results.cpp
+  path_steps.cpp
   run_pipeline.cpp
   scene_steps.cpp
   q0_search.cpp

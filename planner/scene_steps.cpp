@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner/run_pipeline.h"
+#include "planner/run_steps.h"
 
 namespace srsplan::planner {
 namespace {

@@ -1,5 +1,7 @@
 #include "planner/simulation_step.h"
 
+#include "planner/run_steps.h"
+
 #include <variant>
 
 namespace srsplan::planner {

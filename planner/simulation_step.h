@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/run_pipeline.h"
+#include "planner/run_step.h"
 #include "planner/simulation_spec.h"
 
 namespace srsplan::planner {
@@ -15,9 +15,5 @@ physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, cons
                                                        const physics::PartModel& gripper,
                                                        const physics::PartModel& bolt,
                                                        const RobotGeometry& geometry, const PathSolution& solution);
-
-/** A RunStep that, when the spec asks for it (RunSpec::simulate), simulates every solver's solution
- *  (SolverOutcome::simulation); the obstacles are the scene's. */
-std::unique_ptr<RunStep> MakeSimulationStep();
 
 }  // namespace srsplan::planner

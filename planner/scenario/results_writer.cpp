@@ -61,15 +61,6 @@ std::string DriftCsv(const std::vector<SolverOutcome>& outcomes) {
   return out;
 }
 
-std::pair<std::string, std::string> CollidingPair(const planner::RunResults& results, const ClearanceResult& at) {
-  if (at.obstacle_collision && at.closest_link >= 0 && at.closest_obstacle >= 0) {
-    return {results.geometry->link(at.closest_link).name,
-            results.world->obstacles()[static_cast<std::size_t>(at.closest_obstacle)].name};
-  }
-  if (at.self_collision) return {results.geometry->link(at.self.link_a).name, results.geometry->link(at.self.link_b).name};
-  return {"", ""};
-}
-
 nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results) {
   const planner::PathMetrics& m = outcome.metrics;
   nlohmann::json j;
@@ -126,7 +117,7 @@ nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::Ru
                                                                                  : nlohmann::json(nullptr)},
                             {"checks", s.checks}};
     if (s.status == MotionStatus::kCollision) {
-      const auto [link, other] = CollidingPair(results, s.at);
+      const auto [link, other] = planner::CollidingPair(results, s.at);
       start["link"] = link;
       start["obstacle"] = other;
       start["self"] = !s.at.obstacle_collision;

@@ -39,9 +39,6 @@ std::string TrajectoryCsv(const RobotModel& model, const planner::CartesianPath&
 /** drift.csv: cycle k = 1..cycles and ||Θ(k) - Θ(0)||_2 of each solver (closed paths only). */
 std::string DriftCsv(const std::vector<SolverOutcome>& outcomes);
 
-/** The colliding pair of a clearance query: (link, obstacle) or, for a self collision, (link, other link). */
-std::pair<std::string, std::string> CollidingPair(const planner::RunResults& results, const ClearanceResult& at);
-
 /** The per-solver object of metrics.json, with exactly the key names the README documents (the
  *  clearance keys and `q0_search` when the run has a scene). */
 nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results);

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planner/cartesian_task.h"
+#include "planner/path_metrics.h"
+#include "planner/path_runner.h"
+#include "planner/q0_search.h"
+#include "planner/run_spec.h"
+#include "scene/collision_world.h"
+#include "scene/physics/screw_simulation.h"
+#include "scene/robot_geometry.h"
+#include "scene/trajectory_clearance.h"
+
+namespace srsplan::planner {
+
+/** @file What a run produced: the output of planner::RunPipeline (run_pipeline.h). */
+
+/** One solver's outcome: its label, the registered name of the solver that ran, its answers, their
+ *  figures. */
+struct SolverOutcome {
+  std::string label;
+  std::string solver_name;
+  PathSolution solution;
+  PathMetrics metrics;
+  /** With a scene: the clearance along the path (every point, the motion between points). */
+  std::optional<TrajectoryClearance> clearance;
+  /** With a scene: the move from the start configuration (initial_joints) to the first path point, checked
+   *  like the motion between points (a q0 far from the start can swing the arm before the path begins). */
+  std::optional<MotionCheckResult> start_motion;
+  /** With `q0: auto`: what the search chose. */
+  std::optional<Q0SearchResult> q0_search;
+  /** The physics check of the solution (the simulate step, issue 11); unset when not simulated. */
+  std::optional<physics::ScrewSimulationResult> simulation;
+};
+
+/** What a run produced. */
+struct RunResults {
+  CartesianPath path;
+  /** The solvers as run: the spec's, with `q0: auto` resolved into a q0, and what each search found. */
+  std::vector<SolverRunSpec> solvers_run;
+  std::vector<std::optional<Q0SearchResult>> q0_searches;
+  std::vector<SolverOutcome> solvers;
+  /** With a scene: the robot's collision geometry and the world of obstacles. */
+  std::unique_ptr<const RobotGeometry> geometry;
+  std::unique_ptr<const CollisionWorld> world;
+};
+
+/** The colliding pair of a clearance query in `results`' world: (link, obstacle) or, for a self
+ *  collision, (link, other link); empty names when `at` is free. */
+std::pair<std::string, std::string> CollidingPair(const RunResults& results, const ClearanceResult& at);
+
+}  // namespace srsplan::planner
