@@ -4,8 +4,11 @@
 //
 //   build/bench/srsplan_scene_benchmark [configurations (20000)] [mesh configurations (2000)]
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -67,11 +70,39 @@ std::string LoadAverage() {
 
 using srsplan::internal::ToFcl;
 
+constexpr const char* kUsage =
+    "usage: srsplan_scene_benchmark [CONFIGURATIONS] [MESH_CONFIGURATIONS]\n"
+    "  times the scene queries per configuration (the iiwa against 10 boxes), CONFIGURATIONS random\n"
+    "  configurations (default 20000) and MESH_CONFIGURATIONS for the mesh model (default 2000)\n";
+
 }  // namespace
 
+// A count argument: a whole number in [1, 10,000,000]; anything else ends the program with the usage.
+int Count(const char* text, const char* what) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text, &end, 10);
+  if (*text == '\0' || *end != '\0' || errno != 0 || v < 1 || v > 10'000'000) {
+    std::fprintf(stderr, "srsplan_scene_benchmark: %s: expected a whole number in [1, 10000000], got %s\n%s", what, text,
+                 kUsage);
+    std::exit(2);
+  }
+  return static_cast<int>(v);
+}
+
 int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 20000;
-  const int n_mesh = argc > 2 ? std::atoi(argv[2]) : 2000;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  if (argc > 3) {
+    std::fprintf(stderr, "srsplan_scene_benchmark: at most two arguments\n%s", kUsage);
+    return 2;
+  }
+  const int n = argc > 1 ? Count(argv[1], "configurations") : 20000;
+  const int n_mesh = argc > 2 ? Count(argv[2], "mesh configurations") : 2000;
   const std::string load_before = LoadAverage();
   const srsplan::RobotModel model = srsplan::RobotModel::FromUrdfFile(SRSPLAN_SOURCE_DIR "/meshes/iiwa14/urdf/iiwa14.urdf");
   const srsplan::RobotGeometry geometry = srsplan::RobotGeometry::FromModel(model);
