@@ -1,0 +1,93 @@
+# Fails when a dependency points upward in srsplan's layering:
+#   ik <- scene <- scene/physics <- planner/constrained <- planner <- planner/scenario <- bench <- app
+# (tests/ and python/ sit on top). Checked: every `#include "folder/..."` of our sources and headers, and
+# every srsplan target a folder's CMakeLists.txt links. Run by CTest:
+#   cmake -DSOURCE_DIR=<source folder> -P tools/check_layering.cmake
+if(NOT SOURCE_DIR)
+  message(FATAL_ERROR "check_layering: pass -DSOURCE_DIR=<the source folder>")
+endif()
+
+# The layer of a path inside the source folder (longest prefix first), or -1 outside the layering.
+function(srsplan_layer path out)
+  set(rank -1)
+  foreach(entry "planner/scenario/=5" "planner/constrained/=3" "scene/physics/=2" "planner/=4" "scene/=1" "ik/=0"
+                "bench/=6" "app/=7" "tests/=8" "python/=8")
+    string(REPLACE "=" ";" pair "${entry}")
+    list(GET pair 0 prefix)
+    list(GET pair 1 layer)
+    string(FIND "${path}" "${prefix}" at)
+    if(at EQUAL 0)
+      set(rank ${layer})
+      break()
+    endif()
+  endforeach()
+  set(${out} ${rank} PARENT_SCOPE)
+endfunction()
+
+# The layer of a target we define, or -1 for a third-party one.
+function(srsplan_target_layer target out)
+  set(rank -1)
+  foreach(entry "srsplan::ik=0" "srsplan_ik=0" "srsplan::scene=1" "srsplan_scene=1" "srsplan::physics=2"
+                "srsplan_physics=2" "srsplan::constrained=3" "srsplan_constrained=3" "srsplan::planner=4"
+                "srsplan_planner=4" "srsplan::scenario=5" "srsplan_scenario=5" "srsplan::bench=6" "srsplan_bench=6"
+                "srsplan::plan_bench=6" "srsplan_plan_bench=6" "srsplan_app_core=7")
+    string(REPLACE "=" ";" pair "${entry}")
+    list(GET pair 0 name)
+    list(GET pair 1 layer)
+    if(target STREQUAL name)
+      set(rank ${layer})
+      break()
+    endif()
+  endforeach()
+  set(${out} ${rank} PARENT_SCOPE)
+endfunction()
+
+set(violations "")
+file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*.h" "${SOURCE_DIR}/*.cpp")
+foreach(file ${sources})
+  if(file MATCHES "^build")
+    continue()
+  endif()
+  srsplan_layer("${file}" from)
+  if(from LESS 0)
+    continue()
+  endif()
+  file(STRINGS "${SOURCE_DIR}/${file}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(line ${includes})
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*" "\\1" header "${line}")
+    srsplan_layer("${header}" to)
+    if(to GREATER from)
+      list(APPEND violations "${file}: #include \"${header}\" points up (layer ${to} above ${from})")
+    endif()
+  endforeach()
+endforeach()
+
+file(GLOB_RECURSE lists RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*CMakeLists.txt")
+foreach(file ${lists})
+  if(file MATCHES "^build" OR file STREQUAL "CMakeLists.txt")
+    continue()
+  endif()
+  srsplan_layer("${file}" from)
+  if(from LESS 0)
+    continue()
+  endif()
+  file(READ "${SOURCE_DIR}/${file}" text)
+  string(REGEX MATCHALL "target_link_libraries\\([^)]*\\)" calls "${text}")
+  foreach(call ${calls})
+    string(REGEX REPLACE "[ \t\r\n()]+" ";" words "${call}")
+    foreach(word ${words})
+      srsplan_target_layer("${word}" to)
+      if(to GREATER from)
+        list(APPEND violations "${file}: links ${word}, which points up (layer ${to} above ${from})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(violations)
+  list(JOIN violations "\n  " text)
+  message(FATAL_ERROR "dependencies that point upward (ik <- scene <- scene/physics <- planner/constrained <- "
+                      "planner <- planner/scenario <- bench <- app):\n  ${text}")
+endif()
+list(LENGTH sources count)
+message(STATUS "check_layering: ${count} files, every include and link points down")
