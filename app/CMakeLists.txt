@@ -30,7 +30,7 @@ add_library(srsplan_app_core STATIC
   base64.cpp
   report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
-  plan_command.cpp
+  bench_plan_command.cpp
 )
 target_compile_features(srsplan_app_core PUBLIC cxx_std_17)
 target_include_directories(srsplan_app_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,8 +22,10 @@ struct BenchClearanceArgs {
 
 /**
  * `srsplan bench clearance SCENARIO`: every solver's path for the scenario's task, checked in N random
- * scenes around the task (the same scenes for every solver; `q0: auto` searches again in each), and for
- * each solver the share of scenes its path crosses without collision (points and the motion between them),
+ * scenes around the task (bench/clearance_benchmark.h: the run's own steps on the validated spec, the
+ * file's obstacles and scene settings, self-collision included, kept in every scene; the same scenes for
+ * every solver; `q0: auto` searches again in each), and for each solver the share of scenes its path
+ * crosses without collision (points and the motion between them),
  * its mean minimum clearance and mean minimum elbow clearance. Prints a table; `--json FILE` writes
  * `{scenario, scenes, seed, solvers: [{name, collision_free_share, mean_min_clearance_m,
  * mean_min_elbow_clearance_m}]}`. Returns the exit code.

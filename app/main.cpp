@@ -1,5 +1,6 @@
 // srsplan: repeatable, collision-aware motion of 7-DOF SRS arms. Maps errors to exit codes:
-// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error.
+// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error, 4 a plan whose every
+// projection found no path (its results are written).
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -9,7 +10,7 @@
 #include "app/bench_clearance_command.h"
 #include "app/bench_ik_command.h"
 #include "app/model_command.h"
-#include "app/plan_command.h"
+#include "app/bench_plan_command.h"
 #include "app/report.h"
 #include "app/run_command.h"
 #include "planner/scenario/scenario_loader.h"
@@ -82,18 +83,23 @@ int main(int argc, char** argv) {
 
   srsplan::app::BenchPlanArgs bench_plan;
   CLI::App* bench_plan_cmd = bench->add_subcommand(
-      "plan", "Every projection x planner on a plan scenario, N seeded runs each (success, times, |F|)");
+      "plan", "A plan scenario's request, N seeded runs per planner x projection (success, times, |F|)");
   bench_plan_cmd->add_option("scenario", bench_plan.scenario, "Scenario file with task kind plan")->required();
-  bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->check(CLI::PositiveNumber)->capture_default_str();
+  bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->capture_default_str();
   bench_plan_cmd->add_option("--rrtconnect-runs", bench_plan.rrtconnect_runs, "RRTConnect's runs (default: --runs)");
-  bench_plan_cmd->add_option("--projections", bench_plan.projections, "Comma-separated projections (default: all)");
-  bench_plan_cmd->add_option("--planners", bench_plan.planners, "Comma-separated OMPL planners (default: all)");
-  bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s, "Time limit per run in s (default: the scenario's)");
+  bench_plan_cmd->add_option("--projections", bench_plan.projections,
+                             "Comma-separated projections, or all (default: the file's task.projections)");
+  bench_plan_cmd->add_option("--planners", bench_plan.planners,
+                             "Comma-separated OMPL planners, or all (default: the file's task.planner)");
+  bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s,
+                             "Time limit per run in s (default: the file's task.time_limit_s)");
+  bench_plan_cmd->add_option("--set", bench_plan.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
+      ->allow_extra_args(false);
   bench_plan_cmd->add_option("--json", bench_plan.json_path, "Also write the figures as JSON to this file");
   bench_plan_cmd->add_flag("--quiet", bench_plan.quiet, "No progress display");
 
   srsplan::app::RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Solve a scenario file's repetitive path with every solver");
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario file: a repetitive path with every solver, or a plan");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; see scenarios/)")->required();
   run_cmd->add_option("--out", run.out, "Results folder (default: results/<scenario name>)");
   run_cmd->add_option("--solvers", run.solvers, "Comma-separated solver labels (default: the file's)");

@@ -260,7 +260,7 @@ std::string Cell(const json& solver, const SummaryColumn& c) {
 }
 
 std::string SummaryTable(const json& metrics, const std::vector<std::string>& labels) {
-  const json& solvers = metrics.contains("solvers") ? metrics.at("solvers") : metrics.at("projections");
+  const json& solvers = metrics.at("solvers");
   std::vector<const SummaryColumn*> shown;  // a column is shown when some solver has its key
   for (const auto& c : kSummaryColumns) {
     for (const auto& l : labels) {
@@ -605,9 +605,10 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
   } catch (const json::parse_error& e) {
     throw ReportError(metrics_file.string() + ": not valid JSON: " + e.what());
   }
-  // A plan's folder (task kind plan) lists projections, each with its own number of states.
-  const bool plan = !metrics.contains("solvers") && metrics.contains("projections");
-  const char* key = plan ? "projections" : "solvers";
+  // A plan's folder (task kind plan) lists its projections under `solvers`, each with its own number of
+  // states.
+  const bool plan = metrics.value("task", std::string()) == "plan";
+  const char* key = "solvers";
   const json& solvers = Field(metrics, key, metrics_file, "");
   if (!solvers.is_object() || solvers.empty()) {
     throw ReportError(metrics_file.string() + ": " + key + ": expected an object with one entry per " +
@@ -618,7 +619,7 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
     if (plan && !(item.value().is_object() && item.value().value("solved", false))) continue;  // nothing to replay
     labels.push_back(item.key());
   }
-  if (labels.empty()) throw ReportError(metrics_file.string() + ": projections: none solved, nothing to replay");
+  if (labels.empty()) throw ReportError(metrics_file.string() + ": solvers: no projection solved, nothing to replay");
 
   ReportSummary summary;
   summary.file = results_dir / kReportFile;
@@ -686,7 +687,8 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
     b["status_names"] = status_names;
     b["status_f32"] = Float32Base64(status_index);
     const fs::path clear_file = results_dir / ("clearance_" + label + ".csv");
-    if (fs::exists(clear_file) && !data["scene"].is_null()) {
+    // A plan's states are resampled to one time line (PlanAsTrajectory): its clearance rows are not.
+    if (!plan && fs::exists(clear_file) && !data["scene"].is_null()) {
       const Csv clear = ReadCsv(clear_file);
       if (static_cast<int>(clear.rows.size()) != frames) {
         throw ReportError(clear_file.string() + ": " + std::to_string(clear.rows.size()) + " rows, " +

@@ -1,37 +1,32 @@
 #include "app/run_command.h"
-#include "app/plan_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
-#include "planner/scenario/atomic_file.h"
+#include "app/report.h"
+#include "ik/statistics.h"
 #include "planner/scenario/gnuplot_plots.h"
 #include "planner/scenario/machine_info.h"
-#include "app/report.h"
 #include "planner/scenario/results_writer.h"
 #include "planner/scenario/scenario_loader.h"
+#include "planner/scenario/scenario_run.h"
 #include "planner/scenario/staged_directory.h"
-#include "planner/path_runner.h"
+#include "scene/physics/screw_simulation.h"
 
 namespace srsplan::app {
 
-using namespace srsplan::scenario;  // the scenario library: loading, results files
+using namespace srsplan::scenario;  // the scenario library: loading, running, results files
 
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kDriftMeasuredAt =
-    "the first point of every cycle: drift_per_cycle_rad[k-1] = ||q(k * points_per_cycle) - q(0)||_2, k = 1..cycles "
-    "(the last at the closing point)";
-
 
 std::string Describe(const Scenario& s, const planner::CartesianPath& p) {
   char buf[256];
@@ -62,33 +57,6 @@ void PrintTable(const std::string& heading, const std::vector<SolverOutcome>& ou
   }
 }
 
-// Runs one scenario through the pipeline; input errors only the run can find name the file and field.
-planner::RunResults Solve(const Scenario& s, bool show_progress) {
-  const std::string run = s.run_name.empty() ? s.name : s.run_name;
-  planner::RunProgress progress;
-  if (show_progress) {
-    progress = [&run](const std::string&, const std::string& label, int done, int total) {
-      const int step = std::max(1, total / 200);
-      if (done % step == 0 || done == total) {
-        std::fprintf(stderr, "\r  %s  %-16s %7d / %d", run.c_str(), label.c_str(), done, total);
-        if (done == total) std::fprintf(stderr, "\r\033[K");
-        std::fflush(stderr);
-      }
-    };
-  }
-  try {
-    return planner::RunPipeline(s.spec, planner::DefaultRunSteps(), progress);
-  } catch (const planner::RunSpecError& e) {
-    throw ScenarioError(s.file + ": " + e.field() + ": " + e.what());
-  }
-}
-
-nlohmann::json SolversJson(const planner::RunResults& results) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& o : results.solvers) j[o.label] = SolverMetricsJson(o, results);
-  return j;
-}
-
 std::string Mm(double m) {
   char buf[32];
   if (!std::isfinite(m)) return "-";
@@ -103,6 +71,10 @@ void PrintClearanceTable(const planner::RunResults& results) {
   std::printf("  %-16s %13s %15s %10s %14s  %s\n", "solver", "min_clear_mm", "elbow_clear_mm", "collisions",
               "mesh_min_mm", "first collision / q0");
   for (const auto& o : results.solvers) {
+    if (!o.clearance) {  // a plan that found no path
+      std::printf("  %-16s %13s %15s %10s %14s  %s\n", o.label.c_str(), "-", "-", "-", "-", "no path to check");
+      continue;
+    }
     const TrajectoryClearance& c = *o.clearance;
     std::string note;
     if (c.first_collision) {
@@ -155,67 +127,46 @@ void PrintSimulationTable(const planner::RunResults& results) {
   }
 }
 
-// Writes one run's files into `dir` and returns its metrics.json object.
-nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
-                        const std::string& machine) {
-  const auto& outcomes = results.solvers;
-  const planner::CartesianPath& path = results.path;
-  fs::create_directories(dir);
-  for (const auto& o : outcomes) {
-    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
-    if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
-    if (o.simulation) WriteFileAtomically((dir / ("simulation_" + o.label + ".csv")).string(), SimulationCsv(*o.simulation));
+double Quantile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return Percentile(v, p);
+}
+
+void PrintPlanTable(const Scenario& s, const planner::RunResults& results) {
+  const planner::PlanRequest& request = s.spec.plan->request;
+  std::printf("%s: plan, %s, seed %u, tolerance %g\n", s.name.c_str(), request.planner.c_str(), request.seed,
+              request.constraint.tolerance);
+  std::printf("  %-15s %-12s %10s %7s %10s %11s %10s %12s %10s\n", "projection", "status", "plan_s", "states",
+              "max_|F|", "min_clear_m", "elbow_rad", "proj_med_us", "joint_rad");
+  for (const auto& o : results.solvers) {
+    const planner::PlanResult& r = o.plan->result;
+    std::printf("  %-15s %-12s %10.4f %7zu %10.2e %11.4f %10.3f %12.2f %10.3f\n", o.label.c_str(),
+                planner::to_string(r.status), r.timings.planning_s, r.path.size(), r.max_violation,
+                r.solved() ? r.min_clearance_m : 0.0, r.elbow_travel_rad,
+                r.projection.call_us.empty() ? 0.0 : Quantile(r.projection.call_us, 0.5), r.joint_length_rad);
   }
-  if (s.spec.scene) WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
-  if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
-  nlohmann::json j;
-  j["scenario"] = s.name;
-  j["description"] = s.description;
-  j["file"] = s.file;
-  j["task"] = planner::TaskKind(s.spec.task);
-  j["points"] = path.size();
-  j["points_per_cycle"] = path.points_per_cycle;
-  j["cycles"] = path.cycles;
-  j["closed"] = path.closed;
-  j["drift_measured_at"] = path.closed ? kDriftMeasuredAt : "not measured: the path is open";
-  j["tolerances"] = {{"position_m", s.spec.ik.position_tolerance_m}, {"rotation_rad", s.spec.ik.rotation_tolerance_rad}};
-  const Eigen::VectorXd& q_init = s.spec.initial_joints;
-  j["initial_joints_urdf"] = std::vector<double>(q_init.data(), q_init.data() + q_init.size());
-  j["machine"] = machine;
-  // The robot as loaded, so that results can be re-read with the same model (srsplan report).
-  j["robot"] = {{"urdf", fs::absolute(s.robot.urdf).lexically_normal().string()},
-                {"base_link", s.model->base_link()},
-                {"tip_link", s.model->tip_link()},
-                {"package_path", s.robot.package_path},
-                {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
-  // The registered name of the solver that ran under each label (its name(), from the registry).
-  nlohmann::json names = nlohmann::json::object();
-  for (const auto& o : outcomes) names[o.label] = o.solver_name;
-  j["solver_names"] = names;
-  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, *results.geometry);
-  j["solvers"] = SolversJson(results);
-  if (s.spec.simulate) {
-    j["simulation_settings"] = SimulationSettingsJson(*s.spec.simulate);
-    nlohmann::json sim = nlohmann::json::object();
-    for (const auto& o : outcomes) {
-      if (o.simulation) sim[o.label] = SimulationJson(*o.simulation);
+}
+
+planner::RunProgress Progress(const Scenario& s, bool show) {
+  if (!show) return {};
+  const std::string run = s.run_name.empty() ? s.name : s.run_name;
+  return [run](const std::string& step, const std::string& label, int done, int total) {
+    const int every = std::max(1, total / 200);
+    if (done % every == 0 || done == total) {
+      std::fprintf(stderr, "\r  %s  %-9s %-16s %7d / %d", run.c_str(), step.c_str(), label.c_str(), done, total);
+      if (done == total) std::fprintf(stderr, "\r\033[K");
+      std::fflush(stderr);
     }
-    j["simulation"] = sim;
+  };
+}
+
+// A warning that names the staging folder names the results folder it became.
+std::string InTarget(std::string message, const StagedDirectory& staged) {
+  const std::string from = staged.path().string(), to = staged.target().string();
+  for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
+    message.replace(at, from.size(), to);
   }
-  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
-  if (s.plots) {
-    PlotSpec spec;
-    spec.title = s.run_name.empty() ? s.name : s.run_name;
-    for (const auto& o : outcomes) spec.labels.push_back(o.label);
-    spec.num_joints = s.model->num_joints();
-    spec.closed = path.closed;
-    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task);
-    spec.scene = s.spec.scene.has_value();
-    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
-    spec.simulation = s.spec.simulate.has_value();
-    WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
-  }
-  return j;
+  return message;
 }
 
 }  // namespace
@@ -226,43 +177,26 @@ int RunScenario(const RunArgs& args) {
   load.solvers = SplitSolverLabels(args.solvers);
   load.simulate = args.simulate;
   const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  if (!plan.sweep && plan.runs.front().plan) return RunPlanScenario(plan.runs.front(), args);
-  for (const Scenario& s : plan.runs) {
-    if (s.plan) throw ScenarioError(s.file + ": task.kind: a sweep cannot run plan scenarios");
-  }
   const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
+  // An existing folder is refused here, before any solving or planning.
   StagedDirectory staged(out, args.force);
   const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
   const std::string machine = MachineDescription();
 
   std::vector<planner::RunResults> results;
-  nlohmann::json sweep_runs = nlohmann::json::array();
-  std::vector<fs::path> plot_dirs;
+  std::vector<nlohmann::json> metrics;
   std::vector<fs::path> run_dirs;
   for (const Scenario& s : plan.runs) {
-    results.push_back(Solve(s, show_progress));
+    results.push_back(Execute(s, Progress(s, show_progress)));
     const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
-    nlohmann::json metrics = WriteRun(s, results.back(), dir, machine);
-    if (s.plots) plot_dirs.push_back(dir);
+    metrics.push_back(WriteRunFiles(s, results.back(), dir, machine));
     run_dirs.push_back(dir);
-    if (plan.sweep) {
-      sweep_runs.push_back({{"dir", s.run_name},
-                            {"scenario", s.name},
-                            {"position_tolerance_m", s.spec.ik.position_tolerance_m},
-                            {"solvers", metrics["solvers"]}});
-    }
   }
-  if (plan.sweep) {
-    nlohmann::json j;
-    j["scenario"] = plan.name;
-    j["file"] = plan.file;
-    j["machine"] = machine;
-    j["runs"] = sweep_runs;
-    WriteFileAtomically((staged.path() / "sweep.json").string(), j.dump(2) + "\n");
-  }
+  if (plan.sweep) WriteSweepFile(plan, metrics, staged.path(), machine);
 
   std::vector<std::string> warnings;
-  for (const auto& dir : plot_dirs) {
+  for (const auto& dir : run_dirs) {
+    if (!fs::exists(dir / "plots.gp")) continue;  // outputs.plots: false, or a plan without a path
     const PlotRun p = RunGnuplot(dir);
     if (!p.ok) {
       const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
@@ -271,9 +205,10 @@ int RunScenario(const RunArgs& args) {
     }
   }
   // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
-  for (const auto& dir : run_dirs) {
+  for (std::size_t i = 0; i < run_dirs.size(); ++i) {
+    if (planner::NoPlanSolved(results[i])) continue;  // nothing to replay
     try {
-      WriteReport(dir);
+      WriteReport(run_dirs[i]);
     } catch (const std::exception& e) {
       warnings.push_back(std::string("no report.html: ") + e.what());
     }
@@ -281,15 +216,25 @@ int RunScenario(const RunArgs& args) {
   staged.Commit();
 
   std::printf("scenario %s (%s)\n", plan.name.c_str(), plan.file.c_str());
+  bool unsolved_plan = false;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const Scenario& s = plan.runs[i];
-    const std::string name = s.run_name.empty() ? s.name : s.run_name;
-    PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
+    if (s.spec.plan) {
+      PrintPlanTable(s, results[i]);
+      unsolved_plan = unsolved_plan || planner::NoPlanSolved(results[i]);
+    } else {
+      const std::string name = s.run_name.empty() ? s.name : s.run_name;
+      PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
+    }
     PrintClearanceTable(results[i]);
     PrintSimulationTable(results[i]);
   }
   std::printf("results: %s\n", staged.target().string().c_str());
-  for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
+  for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", InTarget(w, staged).c_str());
+  if (unsolved_plan) {
+    std::fprintf(stderr, "srsplan: no projection found a path (results written: see metrics.json's status and message)\n");
+    return kExitNotSolved;
+  }
   return 0;
 }
 

@@ -20,11 +20,17 @@ struct RunArgs {
   bool simulate{false};
 };
 
+/** Exit code of a run that finished and wrote its results but whose task was not done: every projection
+ *  of a plan failed to find a path. */
+constexpr int kExitNotSolved = 4;
+
 /**
- * `srsplan run`: loads the scenario, solves its path with every chosen solver, writes the results
- * folder (trajectory_<label>.csv, drift.csv, metrics.json, plots, report.html) atomically and prints the summary
- * table. Throws ScenarioError / std::runtime_error on bad input; nothing is left behind then.
- * Returns the exit code.
+ * `srsplan run`: loads the scenario (any kind: a path solved by every chosen solver, a plan planned once
+ * per projection, a sweep), refuses an existing results folder without --force before any work, runs the
+ * pipeline, writes the results folder (the shared writer: trajectory_<label>.csv, clearance_<label>.csv,
+ * metrics.json, plots, report.html, ...) atomically and prints the summary tables. Throws ScenarioError /
+ * std::runtime_error on bad input; nothing is left behind then. Returns the exit code: 0, or
+ * kExitNotSolved.
  */
 int RunScenario(const RunArgs& args);
 

@@ -1,18 +1,21 @@
-# The IK benchmark experiment (used by `srsplan bench ik`) and the Google Benchmark micro-benchmarks.
-add_library(srsplan_bench ik_benchmark.cpp)
+# The benchmark experiments: IK (`srsplan bench ik`) and clearance in random scenes (`srsplan bench
+# clearance`), each on the libraries' own request types (the clearance benchmark on a validated RunSpec),
+# and the Google Benchmark micro-benchmarks. bench/ uses planner/ and planner/scenario, never app/.
+add_library(srsplan_bench ik_benchmark.cpp clearance_benchmark.cpp)
 add_library(srsplan::bench ALIAS srsplan_bench)
 target_compile_features(srsplan_bench PUBLIC cxx_std_17)
-target_link_libraries(srsplan_bench PUBLIC srsplan::ik)
+target_link_libraries(srsplan_bench PUBLIC srsplan::planner srsplan::ik)
 srsplan_warnings(srsplan_bench)
 
-# The constrained planning experiment (srsplan_plan_benchmark and `srsplan bench plan`).
+# The constrained planning experiment on a plan run's validated spec (srsplan_plan_benchmark and
+# `srsplan bench plan`).
 add_library(srsplan_plan_bench plan_benchmark.cpp)
 add_library(srsplan::plan_bench ALIAS srsplan_plan_bench)
 target_compile_features(srsplan_plan_bench PUBLIC cxx_std_17)
 target_link_libraries(srsplan_plan_bench PUBLIC srsplan::constrained srsplan::planner)
 srsplan_warnings(srsplan_plan_bench)
 add_executable(srsplan_plan_benchmark plan_benchmark_main.cpp)
-target_link_libraries(srsplan_plan_benchmark PRIVATE srsplan::plan_bench)
+target_link_libraries(srsplan_plan_benchmark PRIVATE srsplan::plan_bench srsplan::scenario)
 target_compile_definitions(srsplan_plan_benchmark PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srsplan_warnings(srsplan_plan_benchmark)
 

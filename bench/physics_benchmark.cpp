@@ -1,14 +1,21 @@
-// The physics check of the screw scenario, measured: every solver's trajectory played in a fresh,
-// identical Bullet world with each constraint solver (depth, slip, penetration, tracking, contacts,
-// time per step, real-time factor), then the SRS trajectory in world variants that show where the
-// step time goes. A plain timing program (wall-clock figures are printed, never asserted).
+// The physics check of a screw scenario, measured: the scenario's run (its validated spec, the physics
+// check enabled as `srsplan run --simulate` enables it, with the file's simulate: settings) plays every
+// solver's trajectory in a fresh, identical Bullet world; then the same solutions with the other
+// constraint solver, and the SRS solution in world variants that show where the step time goes (the
+// simulation step again on the run's results; nothing is solved twice). A plain timing program
+// (wall-clock figures are printed, never asserted).
 //
-//   srsplan_physics_benchmark [scenario.yaml]     (default: scenarios/screw.yaml)
+//   srsplan_physics_benchmark [--help] [scenario.yaml]     (default: scenarios/screw.yaml)
 #include <cstdio>
+#include <cstring>
+#include <exception>
 #include <string>
 
+#include "planner/run_steps.h"
 #include "planner/scenario/scenario_loader.h"
-#include "planner/simulation_step.h"
+#include "planner/scenario/scenario_run.h"
+#include "planner/simulation_spec.h"
+#include "scene/physics/screw_simulation.h"
 
 using namespace srsplan;
 
@@ -29,35 +36,49 @@ void Print(const std::string& label, const physics::ScrewSimulationResult& r) {
   std::fflush(stdout);
 }
 
-}  // namespace
+constexpr const char* kUsage =
+    "usage: srsplan_physics_benchmark [SCENARIO]\n"
+    "  plays the screw scenario's solutions in the Bullet world (default: scenarios/screw.yaml) with each\n"
+    "  constraint solver, then the SRS solution in world variants; prints the figures and the step times\n";
 
-int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
-  scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(path);
-  const scenario::Scenario& scenario = plan.runs.front();
-  planner::RunResults results = planner::RunPipeline(scenario.spec, planner::DefaultRunSteps());
-  planner::SimulationSpec sim;
-  sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
-  sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
-  const physics::PartModel gripper = physics::LoadPartModel(sim.gripper_urdf);
-  const physics::PartModel bolt = physics::LoadPartModel(sim.bolt_urdf);
-  const RobotGeometry geometry = RobotGeometry::FromModel(*scenario.spec.model);
+// The simulation step on `results` with `sim`'s settings (every outcome's simulation replaced).
+void Simulate(const planner::RunSpec& spec, const planner::SimulationSpec& sim, planner::RunResults* results) {
+  planner::RunSpec variant = spec;
+  variant.simulate = sim;
+  planner::MakeSimulationStep()->Run(variant, results, {});
+}
+
+int Benchmark(const std::string& path) {
+  scenario::LoadOptions load;
+  load.simulate = true;  // as `srsplan run --simulate`: the file's simulate: settings, enabled
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(path, load);
+  if (plan.sweep) throw scenario::ScenarioError(path + ": sweep: the physics benchmark takes one scenario, not a sweep");
+  const scenario::Scenario& s = plan.runs.front();
+  planner::RunResults results = scenario::Execute(s);  // path, solvers and the physics check
+  const planner::SimulationSpec& sim = *s.spec.simulate;
   std::printf("scenario %s: %d path points, time step %.4f s, %d iterations\n", path.c_str(), results.path.size(),
               sim.settings.time_step_s, sim.settings.solver_iterations);
-
+  for (const auto& outcome : results.solvers) {
+    Print(outcome.label + " " + physics::to_string(sim.settings.solver), *outcome.simulation);
+  }
+  // The same solutions with the other constraint solver.
+  planner::SimulationSpec other = sim;
+  other.settings.solver = sim.settings.solver == physics::SolverKind::kSequentialImpulse ? physics::SolverKind::kMlcpDantzig
+                                                                                        : physics::SolverKind::kSequentialImpulse;
+  Simulate(s.spec, other, &results);
+  for (const auto& outcome : results.solvers) {
+    Print(outcome.label + " " + physics::to_string(other.settings.solver), *outcome.simulation);
+  }
   const planner::SolverOutcome* srs = nullptr;
   for (const auto& outcome : results.solvers) {
     if (outcome.label == "srs") srs = &outcome;
-    for (physics::SolverKind kind : {physics::SolverKind::kSequentialImpulse, physics::SolverKind::kMlcpDantzig}) {
-      planner::SimulationSpec s = sim;
-      s.settings.solver = kind;
-      const auto input = planner::MakeScrewSimulationInput(scenario.spec, s, gripper, bolt, geometry, outcome.solution);
-      Print(outcome.label + " " + physics::to_string(kind), physics::SimulateScrewTask(input));
-    }
   }
   if (!srs) return 0;
 
   // Where the time goes: the SRS trajectory with parts of the world taken away or changed.
+  planner::RunResults srs_only;
+  srs_only.solvers.push_back(*srs);
+  if (results.geometry) srs_only.geometry = std::make_unique<const RobotGeometry>(*results.geometry);
   std::printf("\nSRS trajectory, sequential impulse, world variants:\n");
   struct Variant {
     const char* name;
@@ -77,13 +98,38 @@ int main(int argc, char** argv) {
                            Variant{"residual threshold 1e-12", 100, capsule, 1e-12, false},
                            Variant{"warm start + residual 1e-9", 100, capsule, 1e-9, true},
                            Variant{"warm start + residual 1e-12", 100, capsule, 1e-12, true}}) {
-    planner::SimulationSpec s = sim;
-    s.settings.solver_iterations = v.iterations;
-    s.settings.link_collider = v.collider;
-    s.settings.residual_threshold = v.residual;
-    s.settings.articulated_warm_start = v.warm;
-    const auto input = planner::MakeScrewSimulationInput(scenario.spec, s, gripper, bolt, geometry, srs->solution);
-    Print(v.name, physics::SimulateScrewTask(input));
+    planner::SimulationSpec variant = sim;
+    variant.settings.solver = physics::SolverKind::kSequentialImpulse;
+    variant.settings.solver_iterations = v.iterations;
+    variant.settings.link_collider = v.collider;
+    variant.settings.residual_threshold = v.residual;
+    variant.settings.articulated_warm_start = v.warm;
+    Simulate(s.spec, variant, &srs_only);
+    Print(v.name, *srs_only.solvers.front().simulation);
   }
   return 0;
 }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path = SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
+    std::fprintf(stderr, "srsplan_physics_benchmark: expected at most one scenario file\n%s", kUsage);
+    return 2;
+  }
+  if (argc == 2) path = argv[1];
+  try {
+    return Benchmark(path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "srsplan_physics_benchmark: error: %s\n", e.what());
+    return 1;
+  }
+}
+

@@ -6,8 +6,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "planner/constrained/srs_projection.h"
 #include "ik/statistics.h"
+#include "planner/plan_step.h"
+#include "planner/run_steps.h"
 
 namespace srsplan::bench {
 namespace {
@@ -28,65 +29,50 @@ double Mean(const std::vector<double>& v) {
 
 }  // namespace
 
-PlanCase WallCase(const RobotModel& model, bool with_wall) {
-  PlanCase c;
-  c.name = with_wall ? "wall_pointing_down" : "free_pointing_down";
-  c.constraint.axis_B = Eigen::Vector3d(0, 0, -1);
-  c.constraint.tolerance = 1e-6;
-  if (with_wall) {
-    Obstacle wall;
-    wall.name = "wall";
-    wall.shape = ObstacleShape::kBox;
-    wall.X_BO.translation() = Eigen::Vector3d(0.60, 0.0, 0.30);
-    wall.size_m = Eigen::Vector3d(0.40, 0.04, 0.60);
-    c.obstacles.push_back(wall);
-  }
-  const planner::ToolConstraintFunction f(model, c.constraint);
-  const planner::SrsProjection srs(model, f);
-  auto ws = srs.MakeWorkspace();
-  Eigen::Matrix3d R_down;  // tool z along -z of the base, x along +x
-  R_down << 1, 0, 0, 0, -1, 0, 0, 0, -1;
-  auto solve = [&](double y) {
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = R_down;
-    X.translation() = Eigen::Vector3d(0.55, y, 0.30);
-    Eigen::VectorXd theta_init = Eigen::VectorXd::Zero(model.num_joints());
-    theta_init << 0, 0.6, 0, -1.4, 0, 1.1, 0;
-    Eigen::VectorXd q(model.num_joints());
-    if (!srs.SolveToolPose(X, 0.0, theta_init, q, ws)) {
-      throw std::runtime_error("WallCase: the SRS IK cannot reach the tool pose at y = " + std::to_string(y));
-    }
-    return q;
-  };
-  c.start = solve(-0.45);
-  c.goal = solve(0.45);
-  return c;
+double BenchTimeLimit(const planner::RunSpec& spec, const PlanBenchmarkOptions& options) {
+  return options.time_limit_s.value_or(spec.plan->request.time_limit_s);
 }
 
-std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionWorld* world, const PlanCase& plan_case,
-                                       const PlanBenchmarkOptions& options, std::ostream* progress) {
+std::uint32_t BenchFirstSeed(const planner::RunSpec& spec, const PlanBenchmarkOptions& options) {
+  return options.first_seed.value_or(spec.plan->request.seed);
+}
+
+std::vector<PlanCell> RunPlanBenchmark(const planner::RunSpec& spec, const PlanBenchmarkOptions& options,
+                                       std::ostream* progress) {
+  if (auto problem = planner::Validate(spec)) throw planner::RunSpecError(problem->field, problem->message);
+  if (!spec.plan) throw planner::RunSpecError("task.kind", "expected a plan (the benchmark plans a task of kind plan)");
   const std::vector<planner::Projection> projections =
-      options.projections.empty() ? planner::AllProjections() : options.projections;
+      options.projections.empty() ? spec.plan->projections : options.projections;
   const std::vector<std::string> planners =
-      options.planners.empty() ? planner::ConstrainedPlannerNames() : options.planners;
-  const planner::ConstrainedPlanner cp(model, world);
+      options.planners.empty() ? std::vector<std::string>{spec.plan->request.planner} : options.planners;
+  // The run's world, built by the run's own scene step.
+  planner::RunResults scene;
+  planner::MakeSceneStep()->Run(spec, &scene, {});
+  const planner::ConstrainedPlanner cp(*spec.model, scene.world.get());
+  {
+    // Refuse what `srsplan run` refuses (a start or goal off the constraint, outside the limits or in
+    // collision) before the first cell.
+    planner::PlanRequest probe = planner::PlanRequestFor(spec, projections.front());
+    probe.max_iterations = 1;
+    planner::ThrowIfRefused(spec, cp.Plan(probe));
+  }
+  const double time_limit_s = BenchTimeLimit(spec, options);
+  const std::uint32_t first_seed = BenchFirstSeed(spec, options);
   std::vector<PlanCell> cells;
   for (const std::string& name : planners) {
     for (planner::Projection projection : projections) {
       PlanCell cell;
       cell.projection = projection;
       cell.planner = name;
-      cell.runs = name == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs : options.runs;
+      cell.runs = name == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs
+                  : name != "RRTConnect" && options.other_runs  ? *options.other_runs
+                                                                : options.runs;
+      // The request `srsplan run` plans; the cell varies the planner, the seed and the time limit.
+      planner::PlanRequest request = planner::PlanRequestFor(spec, projection);
+      request.planner = name;
+      request.time_limit_s = time_limit_s;
       for (int r = 0; r < cell.runs; ++r) {
-        planner::PlanRequest request;
-        request.constraint = plan_case.constraint;
-        request.start = plan_case.start;
-        request.goal = plan_case.goal;
-        request.projection = projection;
-        request.planner = name;
-        request.time_limit_s = options.time_limit_s;
-        request.seed = options.first_seed + static_cast<std::uint32_t>(r);
-        request.sample_region = plan_case.region;
+        request.seed = first_seed + static_cast<std::uint32_t>(r);
         const planner::PlanResult result = cp.Plan(request);
         cell.times_s.push_back(result.timings.planning_s);
         if (result.solved()) {

@@ -5,39 +5,37 @@
 #include <string>
 #include <vector>
 
-#include "ik/robot_model.h"
 #include "planner/constrained/constrained_planner.h"
-#include "scene/obstacle.h"
+#include "planner/run_spec.h"
+#include "planner/value_range.h"
 
 namespace srsplan::bench {
 
-/** A constrained planning case: obstacles, the constraint, start and goal. */
-struct PlanCase {
-  std::string name;
-  std::vector<Obstacle> obstacles;
-  planner::ToolConstraintSpec constraint;
-  Eigen::VectorXd start, goal;
-  std::optional<planner::ToolRegion> region;
-};
+/**
+ * @file
+ * The constrained planning benchmark: a plan run's validated spec (planner::RunSpec of kind plan, from a
+ * scenario file) planned many times, as ompl::tools::Benchmark runs one SimpleSetup: every run plans the
+ * very request `srsplan run` plans (planner::PlanRequestFor: constraint, budgets, clearance margin,
+ * region, simplification, SRS options) in the run's world, varying only the projection, the planner, the
+ * seed and (when asked) the time limit.
+ */
 
-/** The issue's case on the iiwa 14: the tool held pointing down (axis constraint, z along -z of the
- *  base), a wall 0.6 m high between start (tool at y = -0.45 m) and goal (y = +0.45 m) in front of the
- *  robot, tolerance 1e-6. Start and goal are solved by the SRS IK at swivel 0 and checked on the
- *  constraint. Throws std::runtime_error when they cannot be solved (a changed model). */
-PlanCase WallCase(const RobotModel& model, bool with_wall = true);
+/** Seeded runs per cell (--runs, --rrtconnect-runs, --other-runs). */
+inline constexpr planner::ValueRange kPlanRunsRange{1.0, 100000.0, false, true, ""};
 
 /** Options of the plan benchmark. */
 struct PlanBenchmarkOptions {
-  std::vector<planner::Projection> projections;  ///< empty = all
-  std::vector<std::string> planners;              ///< empty = all
+  std::vector<planner::Projection> projections;  ///< empty = the spec's task.projections
+  std::vector<std::string> planners;              ///< empty = the spec's task.planner
   int runs{10};
   /** Runs for RRTConnect when set (the 50); others use `runs`. */
   std::optional<int> rrtconnect_runs;
   /** Runs for the other planners when set (srsplan_plan_benchmark's --other-runs). */
   std::optional<int> other_runs;
-  double time_limit_s{10.0};
-  std::uint32_t first_seed{1};
-  bool progress{false};
+  /** Unset = the spec's task.time_limit_s. */
+  std::optional<double> time_limit_s;
+  /** Seeds first_seed, first_seed + 1, ...; unset = the spec's task.seed. */
+  std::optional<std::uint32_t> first_seed;
 };
 
 struct PlanCell {
@@ -56,9 +54,18 @@ struct PlanCell {
   std::vector<double> call_us;          ///< per-call projection times, pooled over the runs
 };
 
-/** Runs every projection x planner cell, seeds first_seed, first_seed + 1, ... */
-std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionWorld* world, const PlanCase& plan_case,
-                                       const PlanBenchmarkOptions& options, std::ostream* progress);
+/** The time limit and first seed the cells use (the options', else the spec's). */
+double BenchTimeLimit(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
+std::uint32_t BenchFirstSeed(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
+
+/**
+ * Runs every planner x projection cell on `spec` (kind plan), seeds first_seed, first_seed + 1, ...: the
+ * spec is validated, its scene built once (the scene step: the run's world, self-collision as the file
+ * says) and a start, goal or request the planner refuses is refused before the first cell. Throws
+ * planner::RunSpecError naming the field (the caller prefixes the file).
+ */
+std::vector<PlanCell> RunPlanBenchmark(const planner::RunSpec& spec, const PlanBenchmarkOptions& options,
+                                       std::ostream* progress);
 
 /** Our table: one line per cell (solved, median / p90 / mean planning time, path length, max |F|,
  *  projection call median / p99 and success share), then the srs speed-up over each other projection. */

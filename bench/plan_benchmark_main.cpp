@@ -1,8 +1,12 @@
-// srsplan_plan_benchmark: every projection x planner on the case (the tool held pointing down,
-// a wall between start and goal), N seeded runs each. Usage:
-//   srsplan_plan_benchmark [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S] [--no-wall]
-//                          [--projections a,b] [--planners A,B]
-#include <cstdlib>
+// srsplan_plan_benchmark: every planner x projection on a plan scenario (default: scenarios/plan_wall.yaml,
+// the tool held pointing down, a wall between start and goal), N seeded runs each, one planner's table
+// printed as soon as it is done. The scenario's validated spec is planned (every task key: its margin,
+// budgets, region, simplification); the cells vary the planner, the projection, the seed and, with
+// --time-limit, the time limit. Usage:
+//   srsplan_plan_benchmark [SCENARIO] [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S]
+//                          [--projections a,b|all] [--planners A,B|all]
+#include <cstdio>
+#include <exception>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -10,70 +14,111 @@
 #include <unistd.h>
 
 #include "bench/plan_benchmark.h"
-#include "scene/collision_world.h"
-#include "scene/robot_geometry.h"
+#include "planner/scenario/scenario_loader.h"
 
 namespace {
+
+constexpr const char* kUsage =
+    "usage: srsplan_plan_benchmark [SCENARIO] [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S]\n"
+    "                              [--projections a,b|all] [--planners A,B|all]\n"
+    "  plans the plan scenario (default: scenarios/plan_wall.yaml) N seeded times per planner x projection\n"
+    "  (default: every planner and projection; runs 10, the scenario's time limit)\n";
+
 std::vector<std::string> Split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
   std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(item);
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
   return out;
 }
-}  // namespace
 
-int main(int argc, char** argv) {
+// A flag's value in `range`, with the message its scenario key would give.
+double Flag(const std::string& flag, const std::string& text, const srsplan::planner::ValueRange& range) {
+  const auto parsed = range.Parse(text);
+  if (!parsed.value) throw std::invalid_argument(flag + ": " + parsed.error);
+  return *parsed.value;
+}
+
+int Benchmark(int argc, char** argv) {
   using namespace srsplan;
   bench::PlanBenchmarkOptions options;
-  bool wall = true;
+  options.projections = planner::AllProjections();
+  options.planners = planner::ConstrainedPlannerNames();
+  std::string scenario_file = SRSPLAN_SOURCE_DIR "/scenarios/plan_wall.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "srsplan_plan_benchmark: " << a << " needs a value\n";
-        std::exit(2);
-      }
+      if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value");
       return argv[++i];
     };
-    if (a == "--runs") options.runs = std::stoi(next());
-    else if (a == "--rrtconnect-runs") options.rrtconnect_runs = std::stoi(next());
-    else if (a == "--other-runs") options.other_runs = std::stoi(next());
-    else if (a == "--time-limit") options.time_limit_s = std::stod(next());
-    else if (a == "--no-wall") wall = false;
-    else if (a == "--planners") options.planners = Split(next());
-    else if (a == "--projections") {
-      for (const auto& name : Split(next())) {
-        auto p = planner::ParseProjection(name);
-        if (!p) {
-          std::cerr << "srsplan_plan_benchmark: unknown projection '" << name << "'\n";
-          return 2;
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--runs") {
+      options.runs = static_cast<int>(Flag(a, next(), bench::kPlanRunsRange));
+    } else if (a == "--rrtconnect-runs") {
+      options.rrtconnect_runs = static_cast<int>(Flag(a, next(), bench::kPlanRunsRange));
+    } else if (a == "--other-runs") {
+      options.other_runs = static_cast<int>(Flag(a, next(), bench::kPlanRunsRange));
+    } else if (a == "--time-limit") {
+      options.time_limit_s = Flag(a, next(), planner::kPlanTimeLimitRange);
+    } else if (a == "--planners") {
+      const std::string list = next();
+      if (list != "all") options.planners = Split(list);
+    } else if (a == "--projections") {
+      const std::string list = next();
+      if (list != "all") {
+        options.projections.clear();
+        for (const auto& name : Split(list)) {
+          auto p = planner::ParseProjection(name);
+          if (!p) throw std::invalid_argument("--projections: unknown projection '" + name + "'");
+          options.projections.push_back(*p);
         }
-        options.projections.push_back(*p);
       }
+    } else if (!a.empty() && a[0] != '-') {
+      scenario_file = a;
     } else {
-      std::cerr << "srsplan_plan_benchmark: unknown option " << a << "\n";
-      return 2;
+      throw std::invalid_argument("unknown option " + a);
     }
   }
-  const RobotModel model = RobotModel::FromUrdfFile(SRSPLAN_SOURCE_DIR "/meshes/iiwa14/urdf/iiwa14.urdf");
-  const bench::PlanCase plan_case = bench::WallCase(model, wall);
-  const RobotGeometry geometry = RobotGeometry::FromModel(model);
-  const CollisionWorld world(model, geometry, plan_case.obstacles);
-  std::cout << "case " << plan_case.name << ", runs " << options.runs;
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(scenario_file);
+  if (plan.sweep || !plan.runs.front().spec.plan) {
+    throw scenario::ScenarioError(scenario_file + ": task.kind: expected a scenario with task kind plan");
+  }
+  const scenario::Scenario& s = plan.runs.front();
+  std::cout << "case " << s.name << ", runs " << options.runs;
   if (options.rrtconnect_runs) std::cout << " (RRTConnect " << *options.rrtconnect_runs << ")";
-  std::cout << ", time limit " << options.time_limit_s << " s, tolerance " << plan_case.constraint.tolerance
-            << " (newton at OMPL's " << planner::OmplDefaultProjectionTolerance() << ")\n";
+  std::cout << ", time limit " << bench::BenchTimeLimit(s.spec, options) << " s, tolerance "
+            << s.spec.plan->request.constraint.tolerance << " (newton at OMPL's "
+            << planner::OmplDefaultProjectionTolerance() << ")\n";
   // One planner at a time, its table printed as soon as it is done (a long run shows what it has).
-  const std::vector<std::string> planners =
-      options.planners.empty() ? planner::ConstrainedPlannerNames() : options.planners;
-  for (const std::string& name : planners) {
+  for (const std::string& name : options.planners) {
     bench::PlanBenchmarkOptions one = options;
     one.planners = {name};
-    if (name != "RRTConnect" && options.other_runs) one.runs = *options.other_runs;
-    const auto cells = bench::RunPlanBenchmark(model, &world, plan_case, one, isatty(2) ? &std::cerr : nullptr);
+    std::vector<bench::PlanCell> cells;
+    try {
+      cells = bench::RunPlanBenchmark(s.spec, one, isatty(2) ? &std::cerr : nullptr);
+    } catch (const planner::RunSpecError& e) {
+      throw scenario::ScenarioError(s.file + ": " + e.field() + ": " + e.what());
+    }
     bench::PrintPlanTable(cells, std::cout);
     std::cout << std::flush;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Benchmark(argc, argv);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "srsplan_plan_benchmark: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "srsplan_plan_benchmark: error: %s\n", e.what());
+    return 1;
+  }
 }

@@ -12,17 +12,23 @@ namespace srsplan::planner {
 
 /**
  * @file
- * One way through a run: a plain RunSpec (what a scenario file asks for, already parsed and validated
- * field by field by the app) goes through a fixed list of steps (the path, then each solver's answers and
- * their figures; clearance, planning and simulation steps slot in as further RunSteps) and comes out as
- * RunResults, which the app writes. No step reads or writes files.
+ * One way through every run: a plain RunSpec (what a scenario file asks for, read and checked field by
+ * field by planner/scenario, or filled by a library user) is validated (Validate) and goes through the
+ * steps of its kind (StepsFor), and comes out as RunResults, which planner/scenario writes. A plan is a
+ * step like the others: the scene, the clearance along every result and the physics check (where the
+ * task allows it) are the same steps for every kind. No step reads or writes files.
  */
 
-/** The steps of a repetitive-task run, in order. */
-std::vector<std::unique_ptr<RunStep>> DefaultRunSteps();
+/** The steps of a run of `spec`'s kind, in order: a path: path, scene, q0_search, solve, clearance,
+ *  simulate; a plan: scene, plan, clearance, simulate. */
+std::vector<std::unique_ptr<RunStep>> StepsFor(const RunSpec& spec);
 
-/** Runs `steps` on `spec`. Throws RunSpecError (input), std::invalid_argument (solver options). */
+/** Validates `spec` and runs `steps` on it. Throws RunSpecError (a Validate problem or input a step
+ *  rejects), std::invalid_argument (solver options). */
 RunResults RunPipeline(const RunSpec& spec, const std::vector<std::unique_ptr<RunStep>>& steps,
                        const RunProgress& progress = {});
+
+/** Validates `spec` and runs StepsFor(spec) on it. */
+RunResults RunPipeline(const RunSpec& spec, const RunProgress& progress = {});
 
 }  // namespace srsplan::planner

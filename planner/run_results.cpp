@@ -11,4 +11,14 @@ std::pair<std::string, std::string> CollidingPair(const RunResults& results, con
   return {"", ""};
 }
 
+bool NoPlanSolved(const RunResults& results) {
+  bool any_plan = false;
+  for (const SolverOutcome& o : results.solvers) {
+    if (!o.plan) continue;
+    any_plan = true;
+    if (o.plan->result.solved()) return false;
+  }
+  return any_plan;
+}
+
 }  // namespace srsplan::planner

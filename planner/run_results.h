@@ -7,26 +7,44 @@
 #include <vector>
 
 #include "planner/cartesian_task.h"
+#include "planner/constrained/constrained_planner.h"
+#include "planner/heap_optional.h"
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
 #include "planner/q0_search.h"
 #include "planner/run_spec.h"
 #include "scene/collision_world.h"
-#include "scene/physics/screw_simulation.h"
 #include "scene/robot_geometry.h"
 #include "scene/trajectory_clearance.h"
+
+namespace srsplan::physics {
+struct ScrewSimulationResult;  // scene/physics/screw_simulation.h (not included here)
+}  // namespace srsplan::physics
 
 namespace srsplan::planner {
 
 /** @file What a run produced: the output of planner::RunPipeline (run_pipeline.h). */
 
-/** One solver's outcome: its label, the registered name of the solver that ran, its answers, their
- *  figures. */
+/** A plan's run with one projection: what the planner returned. */
+struct PlanOutcome {
+  Projection projection{Projection::kSrs};
+  /** The request as planned (the task's, with this projection and the resolved goal). */
+  PlanRequest request;
+  PlanResult result;
+};
+
+/** One solver's outcome (for a plan: one projection's): its label, the registered name of the solver
+ *  that ran, its answers, their figures. */
 struct SolverOutcome {
   std::string label;
   std::string solver_name;
+  /** The joints along the path, one point per path point (a plan: one per interpolated state, every
+   *  point solved; none when the plan failed). */
   PathSolution solution;
+  /** Kind path: the path's figures (drift, errors, elbow, manipulability, solve times). */
   PathMetrics metrics;
+  /** Kind plan: the planner's result. */
+  std::optional<PlanOutcome> plan;
   /** With a scene: the clearance along the path (every point, the motion between points). */
   std::optional<TrajectoryClearance> clearance;
   /** With a scene: the move from the start configuration (initial_joints) to the first path point, checked
@@ -34,12 +52,13 @@ struct SolverOutcome {
   std::optional<MotionCheckResult> start_motion;
   /** With `q0: auto`: what the search chose. */
   std::optional<Q0SearchResult> q0_search;
-  /** The physics check of the solution (the simulate step, issue 11); unset when not simulated. */
-  std::optional<physics::ScrewSimulationResult> simulation;
+  /** The physics check of the solution (the simulation step); unset when not simulated. */
+  HeapOptional<physics::ScrewSimulationResult> simulation;
 };
 
 /** What a run produced. */
 struct RunResults {
+  /** Kind path: the path every solver traces (empty for a plan). */
   CartesianPath path;
   /** The solvers as run: the spec's, with `q0: auto` resolved into a q0, and what each search found. */
   std::vector<SolverRunSpec> solvers_run;
@@ -53,5 +72,8 @@ struct RunResults {
 /** The colliding pair of a clearance query in `results`' world: (link, obstacle) or, for a self
  *  collision, (link, other link); empty names when `at` is free. */
 std::pair<std::string, std::string> CollidingPair(const RunResults& results, const ClearanceResult& at);
+
+/** Kind plan: true when no projection found a path (the run succeeded, its task did not). */
+bool NoPlanSolved(const RunResults& results);
 
 }  // namespace srsplan::planner

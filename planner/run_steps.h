@@ -17,7 +17,11 @@ std::unique_ptr<RunStep> MakeSceneStep();
 std::unique_ptr<RunStep> MakeQ0SearchStep();
 /** Every solver along the path, with its figures (planner::SolvePath, ComputePathMetrics). */
 std::unique_ptr<RunStep> MakeSolveStep();
-/** Every solver's path checked against the scene (CheckTrajectory). */
+/** Kind plan: the query planned once per projection (PlanRequestFor, ConstrainedPlanner) in the scene's
+ *  world; each projection's interpolated states become a SolverOutcome (plan_step.cpp). */
+std::unique_ptr<RunStep> MakePlanStep();
+/** Every solver's path (a plan's states) checked against the scene (CheckTrajectory): every point and the
+ *  motion between points at the scene's motion step; a plan that found no path has nothing to check. */
 std::unique_ptr<RunStep> MakeClearanceStep();
 
 /** When the spec asks for it (RunSpec::simulate), every solver's solution played in the physics world

@@ -1,6 +1,7 @@
 // The pipeline's scene steps: the world of obstacles, `q0: auto`, and every path's clearance.
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "planner/run_steps.h"
 
@@ -58,9 +59,7 @@ class Q0SearchStep final : public RunStep {
     for (std::size_t i = 0; i < results->solvers_run.size(); ++i) {
       SolverRunSpec& entry = results->solvers_run[i];
       if (!entry.q0_auto) continue;
-      if (!results->world) {
-        throw RunSpecError("solvers." + entry.label + ".q0", "auto needs a scene: section (the clearance it maximises)");
-      }
+      if (!results->world) throw std::logic_error("q0_search: `q0: auto` without a scene (Validate refuses it)");
       if (progress) progress("q0_search", entry.label, 0, 1);
       results->q0_searches[i] = SearchQ0ForClearance(entry.config, *spec.model, results->path, spec.initial_joints,
                                                      spec.ik, *results->world, spec.scene->q0_search);
@@ -82,8 +81,9 @@ class ClearanceStep final : public RunStep {
       if (progress) progress("clearance", o.label, 0, 1);
       qs.clear();
       for (const auto& p : o.solution.points) qs.push_back(p.q);
+      if (qs.empty()) continue;  // a plan that found no path
       o.clearance = CheckTrajectory(*results->world, qs, spec.scene->check, *ws);
-      if (!qs.empty()) {
+      {
         MotionCheckOptions motion = spec.scene->check.motion;
         motion.include_end = false;  // the first point is CheckTrajectory's
         MotionCheckResult start;

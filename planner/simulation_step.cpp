@@ -2,6 +2,7 @@
 
 #include "planner/run_steps.h"
 
+#include <stdexcept>
 #include <variant>
 
 namespace srsplan::planner {
@@ -57,7 +58,7 @@ physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, cons
                                                        const physics::PartModel& bolt,
                                                        const RobotGeometry& geometry, const PathSolution& solution) {
   const auto* task = std::get_if<ScrewTask>(&spec.task);
-  if (!task) throw RunSpecError("simulate", "the physics world plays screw tasks only (task.kind: screw)");
+  if (!task) throw std::invalid_argument("MakeScrewSimulationInput: not a screw task (Validate refuses simulate for it)");
   physics::ScrewSimulationInput input;
   input.world.robot = spec.model;
   input.world.geometry = &geometry;

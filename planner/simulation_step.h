@@ -9,8 +9,9 @@
 
 namespace srsplan::planner {
 
-/** The simulation input of one solver's solution of a screw run (obstacles: the spec's scene). Throws RunSpecError("simulate...")
- *  when the task is not a screw task; the parts' URDFs must load (ModelError names the file). */
+/** The simulation input of one solver's solution of a screw run (obstacles: the spec's scene), as the
+ *  simulation step (run_steps.h) builds it. Precondition: a screw task (Validate refuses simulate for any
+ *  other; std::invalid_argument otherwise). */
 physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
                                                        const physics::PartModel& gripper,
                                                        const physics::PartModel& bolt,

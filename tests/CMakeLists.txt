@@ -4,7 +4,7 @@
 include(GoogleTest)
 srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's screenshots
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp)
+add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp plan_fixtures.cpp)
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle. The physics tests drive
 # the Bullet world through its library (no Bullet type in a test). The constrained planner's (plan_bench,
 # OMPL) comes first so OMPL is linked before orocos-kdl.
@@ -19,3 +19,7 @@ target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_TEST_OUTPUT_DIR="${CMAK
 # The CLI tests run the srsplan binary.
 add_dependencies(srsplan_tests srsplan)
 gtest_discover_tests(srsplan_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+# Dependencies point one way (tools/check_layering.cmake): an #include or a link of ours that points up
+# the layering fails this test.
+add_test(NAME Layering.IncludesAndLinksPointDown
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tools/check_layering.cmake)

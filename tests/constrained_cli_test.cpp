@@ -64,8 +64,8 @@ TEST(PlanScenarios, EachIsSolvedAndEveryInterpolatedStateHoldsTheConstraint) {
                                                 "' --set task.projections=[srs] --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
-    ASSERT_TRUE(metrics["projections"]["srs"]["solved"].get<bool>()) << metrics.dump(2);
-    EXPECT_LE(metrics["projections"]["srs"]["max_violation"].get<double>(), 1e-6);
+    ASSERT_TRUE(metrics["solvers"]["srs"]["solved"].get<bool>()) << metrics.dump(2);
+    EXPECT_LE(metrics["solvers"]["srs"]["max_violation"].get<double>(), 1e-6);
     const auto path = Trajectory(dir / "out/trajectory_srs.csv");
     ASSERT_GE(path.size(), 2u);
     for (std::size_t i = 0; i < path.size(); ++i) {

@@ -6,11 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/plan_benchmark.h"
 #include "planner/constrained/constrained_planner.h"
+#include "planner/scenario/scenario_loader.h"
 #include "scene/collision_world.h"
 #include "scene/robot_geometry.h"
 #include "test_support.h"
+#include "tests/plan_fixtures.h"
 
 namespace srsplan::planner {
 namespace {
@@ -19,7 +20,7 @@ using srsplan::testing::Iiwa;
 using srsplan::testing::IiwaDhForwardKinematics;
 
 struct World {
-  bench::PlanCase plan_case = bench::WallCase(Iiwa());
+  srsplan::testing::PlanCase plan_case = srsplan::testing::WallCase(Iiwa());
   RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   CollisionWorld world{Iiwa(), geometry, plan_case.obstacles};
 };
@@ -126,7 +127,7 @@ TEST(ConstrainedPlanner, BadRequestsAreRefusedByName) {
 
 TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
   // Without the wall every combination is a short query; each returned path is re-checked.
-  const bench::PlanCase free_case = bench::WallCase(Iiwa(), false);
+  const srsplan::testing::PlanCase free_case = srsplan::testing::WallCase(Iiwa(), false);
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   for (Projection p : AllProjections()) {
     for (const std::string& name : ConstrainedPlannerNames()) {
@@ -155,6 +156,32 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
       }
     }
   }
+}
+
+// scenarios/plan_wall.yaml (srsplan_plan_benchmark's default) is the wall case: the same start, goal,
+// constraint and wall as the fixture solves here by the SRS IK.
+TEST(ConstrainedPlanner, ThePlanWallScenarioIsTheWallCase) {
+  const auto plan = scenario::LoadScenarioPlan(SRSPLAN_SOURCE_DIR "/scenarios/plan_wall.yaml");
+  const RunSpec& spec = plan.runs.front().spec;
+  ASSERT_TRUE(spec.plan.has_value());
+  const auto& c = TheWorld().plan_case;
+  char buf[64];
+  std::string start, goal;
+  for (int i = 0; i < 7; ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? ", " : "", c.start[i]);
+    start += buf;
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? ", " : "", c.goal[i]);
+    goal += buf;
+  }
+  EXPECT_LT((spec.initial_joints - c.start).cwiseAbs().maxCoeff(), 1e-12) << "initial_joints: [" << start << "]";
+  EXPECT_LT((spec.plan->request.goal - c.goal).cwiseAbs().maxCoeff(), 1e-12) << "goal_joints: [" << goal << "]";
+  ASSERT_TRUE(spec.plan->request.constraint.axis_B.has_value());
+  EXPECT_EQ(*spec.plan->request.constraint.axis_B, *c.constraint.axis_B);
+  EXPECT_EQ(spec.plan->request.constraint.tolerance, c.constraint.tolerance);
+  ASSERT_TRUE(spec.scene.has_value());
+  ASSERT_EQ(spec.scene->obstacles.size(), c.obstacles.size());
+  EXPECT_EQ(spec.scene->obstacles[0].size_m, c.obstacles[0].size_m);
+  EXPECT_EQ(spec.scene->obstacles[0].X_BO.translation(), c.obstacles[0].X_BO.translation());
 }
 
 }  // namespace

@@ -376,7 +376,7 @@ TEST(ReportOfPlan, ProjectionsReplayOnOneTimeLineFromTheirOwnStates) {
   ASSERT_TRUE(fs::exists(dir / "report.html"));
   const nlohmann::json metrics = nlohmann::json::parse(ReadText(dir / "metrics.json"));
   std::size_t longest = 0, solved = 0;
-  for (const auto& [label, p] : metrics.at("projections").items()) {
+  for (const auto& [label, p] : metrics.at("solvers").items()) {
     if (!p.at("solved").get<bool>()) continue;
     ++solved;
     longest = std::max(longest, p.at("states").get<std::size_t>());

@@ -15,6 +15,7 @@ add_library(srsplan_scenario
   simulate_section.cpp
   scenario_loader.cpp
   scenario_reference.cpp
+  scenario_run.cpp
   staged_directory.cpp
   results_writer.cpp
   gnuplot_plots.cpp

@@ -45,17 +45,20 @@ std::string PlotScript(const PlotSpec& spec) {
         "\"pngcairo size 1280,760 font 'sans,11'\" : \"png size 1280,760\"\n"
      << "svg_terminal = \"svg size 1280,760 dynamic font 'sans,11'\"\n";
 
+  // A plan's trajectory: index, then q1..qn, then the tool point (x, y, z) and |F|.
+  const int joint_column = spec.plan ? 2 : TrajectoryColumns::kFirstJoint;
+  const int tool_x = 2 + n, violation = tool_x + 3;
   // Joint trajectories per solver (paper Figs. 2, 5 and 6).
   for (const auto& label : spec.labels) {
     const std::string csv = Quoted("trajectory_" + label + ".csv");
     std::ostringstream body;
     body << Prelude() << "set title " << Quoted(spec.title + ": joint trajectories, " + label) << " noenhanced\n"
-         << "set xlabel 'path point'\nset ylabel 'joint angle (rad)'\n";
+         << "set xlabel '" << (spec.plan ? "interpolated state" : "path point") << "'\nset ylabel 'joint angle (rad)'\n";
     if (spec.tip_height) body << "set y2label 'tip height (m)'\nset y2tics\nset ytics nomirror\n";
     body << "plot ";
     for (int j = 0; j < n; ++j) {
       body << (j ? ", \\\n     " : "") << csv << " skip 1 using " << TrajectoryColumns::kIndex << ":"
-           << TrajectoryColumns::kFirstJoint + j << " with lines lw 1.5 title 'q" << j + 1 << "'";
+           << joint_column + j << " with lines lw 1.5 title 'q" << j + 1 << "'";
     }
     if (spec.tip_height) {
       body << ", \\\n     " << csv << " skip 1 using " << TrajectoryColumns::kIndex << ":" << TrajectoryColumns::kTipZ
@@ -81,8 +84,49 @@ std::string PlotScript(const PlotSpec& spec) {
     Figure(gp, "drift", body.str());
   }
 
+  if (spec.plan) {
+    // The tool point from above and from the side, among the obstacles' outlines.
+    const struct {
+      const char* name;
+      const char* view;
+      const char* outline;
+      int column;
+      const char* ylabel;
+    } views[] = {{"tool_top", "top", "scene_topview.csv", tool_x + 1, "y (m)"},
+                 {"tool_side", "side", "scene_sideview.csv", tool_x + 2, "z (m)"}};
+    for (const auto& v : views) {
+      std::ostringstream body;
+      body << Prelude() << "set title " << Quoted(spec.title + ": tool path, " + v.view + " view") << " noenhanced\n"
+           << "set xlabel 'x (m)'\nset ylabel '" << v.ylabel << "'\nset size ratio -1\nplot ";
+      const char* sep = "";
+      if (spec.scene) {
+        body << Quoted(v.outline) << " skip 1 using 1:2 with lines lw 1 lc rgb 'gray30' title 'obstacles'";
+        sep = ", \\\n     ";
+      }
+      for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+        body << sep << Quoted("trajectory_" + spec.labels[i] + ".csv") << " skip 1 using " << tool_x << ":" << v.column
+             << " with linespoints pt 7 ps 0.3 lw 1.5 lc " << i + 1 << " title " << Quoted(spec.labels[i]);
+        sep = ", \\\n     ";
+      }
+      body << "\n";
+      Figure(gp, v.name, body.str());
+    }
+    // |F| along the path, log scale; exact zeros drawn at 1e-17.
+    std::ostringstream body;
+    body << Prelude() << "set title " << Quoted(spec.title + ": constraint violation along the path") << " noenhanced\n"
+         << "set xlabel 'interpolated state'\nset ylabel '|F|, zeros drawn at 1e-17'\nset logscale y\nset format y '%.0e'\n"
+         << "plot ";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      body << (i ? ", \\\n     " : "") << Quoted("trajectory_" + spec.labels[i] + ".csv") << " skip 1 using 1:(column("
+           << violation << ") > 1e-17 ? column(" << violation << ") : 1e-17) with lines lw 1.5 lc " << i + 1 << " title "
+           << Quoted(spec.labels[i]);
+    }
+    body << "\n";
+    Figure(gp, "violation", body.str());
+  }
+
   // The elbow point: top view and distance from its start.
-  {
+  if (!spec.plan) {
     std::ostringstream body;
     body << Prelude() << "set multiplot layout 1,2 title " << Quoted(spec.title + ": elbow point") << " noenhanced\n"
          << "set title 'top view (base frame), dot = start'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
@@ -131,7 +175,7 @@ std::string PlotScript(const PlotSpec& spec) {
     // Clearance along the path: the robot's minimum (solid) and the elbow's (dashed), in mm.
     std::ostringstream body;
     body << Prelude() << "set title " << Quoted(spec.title + ": clearance to the obstacles along the path") << " noenhanced\n"
-         << "set xlabel 'path point'\nset ylabel 'clearance (mm); <= 0 is a collision'\n"
+         << "set xlabel '" << (spec.plan ? "interpolated state" : "path point") << "'\nset ylabel 'clearance (mm); <= 0 is a collision'\n"
          << "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb 'black'\n";
     if (spec.clearance_margin_m > 0) {
       body << "set arrow 2 from graph 0, first " << 1e3 * spec.clearance_margin_m << " to graph 1, first "
@@ -148,6 +192,8 @@ std::string PlotScript(const PlotSpec& spec) {
     body << "\n";
     Figure(gp, "clearance", body.str());
 
+  }
+  if (spec.scene && !spec.plan) {
     // Top view: the obstacles' outlines and each solver's elbow trail.
     std::ostringstream top;
     top << Prelude() << "set title " << Quoted(spec.title + ": top view, obstacles and elbow trails") << " noenhanced\n"

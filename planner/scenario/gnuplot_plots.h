@@ -12,6 +12,10 @@ struct PlotSpec {
   std::vector<std::string> labels;  ///< solvers; their data is trajectory_<label>.csv
   int num_joints{7};
   bool closed{false};               ///< draw drift.csv (drift per cycle)
+  /** A plan: trajectory_<label>.csv holds interpolated states (PlanTrajectoryCsv); draws the joints, the
+   *  tool point from above and from the side (with scene_topview.csv and scene_sideview.csv) and |F|
+   *  along the path, instead of the path figures (drift, elbow). */
+  bool plan{false};
   bool tip_height{false};           ///< add the target's height to the joint plots (screwing, paper Fig. 5)
   /** With a scene: clearance_<label>.csv per solver and scene_topview.csv; draws `clearance` (along the
    *  path, zero and margin lines) and `topview` (the obstacles and each solver's elbow trail). */
@@ -22,8 +26,9 @@ struct PlotSpec {
   bool simulation{false};
 };
 
-/** Writes plots.gp into `dir`: run in that folder, gnuplot draws joints_<label>, drift (closed paths)
- *  and elbow, each as PNG (pngcairo when gnuplot has it, else png) and SVG. Returns the script text. */
+/** The text of plots.gp: run in the results folder, gnuplot draws joints_<label>, drift (closed paths)
+ *  and elbow (a plan: joints_<label>, tool_top, tool_side and violation), clearance and topview with a
+ *  scene, simulation when simulated, each as PNG (pngcairo when gnuplot has it, else png) and SVG. */
 std::string PlotScript(const PlotSpec& spec);
 
 /** Outcome of running gnuplot. */

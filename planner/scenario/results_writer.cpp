@@ -5,14 +5,62 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "ik/statistics.h"
+#include "planner/constrained/tool_constraint.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/gnuplot_plots.h"
+
 namespace srsplan::scenario {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 void Append(std::string* out, double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, ",%.17g", v);
   *out += buf;
+}
+
+nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+double Quantile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return Percentile(v, p);
+}
+
+std::vector<double> Values(const Eigen::VectorXd& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
+
+constexpr const char* kDriftMeasuredAt =
+    "the first point of every cycle: drift_per_cycle_rad[k-1] = ||q(k * points_per_cycle) - q(0)||_2, k = 1..cycles "
+    "(the last at the closing point)";
+
+// A plan's result (the keys of the former per-projection object, unchanged).
+nlohmann::json PlanJson(const planner::PlanResult& r) {
+  const auto& p = r.projection;
+  return {
+      {"status", planner::to_string(r.status)},
+      {"message", r.message},
+      {"solved", r.solved()},
+      {"planning_time_s", r.timings.planning_s},
+      {"timings_s", {{"setup", r.timings.setup_s}, {"planning", r.timings.planning_s}, {"simplify", r.timings.simplify_s},
+                     {"interpolate_and_check", r.timings.interpolate_s}, {"total", r.timings.total_s}}},
+      {"states", r.path.size()},
+      {"raw_states", r.raw_states},
+      {"simplified_states", r.simplified_states},
+      {"path_length_joint_rad", r.joint_length_rad},
+      {"path_length_tool_m", r.tool_length_m},
+      {"max_violation", r.max_violation},
+      {"elbow_travel_rad", r.elbow_travel_rad},
+      {"max_joint_step_rad", r.max_joint_step_rad},
+      {"projection", {{"calls", p.calls},
+                      {"successes", p.successes},
+                      {"on_held_branch", p.on_held_branch},
+                      {"median_us", p.call_us.empty() ? nlohmann::json(nullptr) : nlohmann::json(Quantile(p.call_us, 0.5))},
+                      {"p99_us", p.call_us.empty() ? nlohmann::json(nullptr) : nlohmann::json(Quantile(p.call_us, 0.99))},
+                      {"samples", p.samples},
+                      {"sample_draws", p.sample_attempts}}},
+  };
 }
 
 }  // namespace
@@ -48,6 +96,24 @@ std::string TrajectoryCsv(const RobotModel& model, const planner::CartesianPath&
   return out;
 }
 
+std::string PlanTrajectoryCsv(const RobotModel& model, const planner::PlanOutcome& plan) {
+  const planner::ToolConstraintFunction f(model, plan.request.constraint);
+  const auto& path = plan.result.path;
+  std::string out = "index";
+  const int n = model.num_joints();
+  for (int i = 0; i < n; ++i) out += ",q" + std::to_string(i + 1) + "_rad";
+  out += ",x_m,y_m,z_m,violation\n";
+  char buf[64];
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    out += std::to_string(k);
+    for (int i = 0; i < n; ++i) Append(&out, path[k][i]);
+    const Eigen::Vector3d p = f.ToolPose(path[k]).translation();
+    std::snprintf(buf, sizeof buf, ",%.9g,%.9g,%.9g,%.3e\n", p.x(), p.y(), p.z(), f.Violation(path[k]));
+    out += buf;
+  }
+  return out;
+}
+
 std::string DriftCsv(const std::vector<SolverOutcome>& outcomes) {
   std::string out = "cycle";
   for (const auto& o : outcomes) out += "," + o.label;
@@ -62,23 +128,27 @@ std::string DriftCsv(const std::vector<SolverOutcome>& outcomes) {
 }
 
 nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results) {
-  const planner::PathMetrics& m = outcome.metrics;
   nlohmann::json j;
-  j["drift_per_cycle_rad"] = m.drift_per_cycle_rad;
-  j["final_drift_rad"] = m.final_drift_rad ? nlohmann::json(*m.final_drift_rad) : nlohmann::json(nullptr);
-  if (m.joint_drift_rad) {
-    j["joint_drift_rad"] = std::vector<double>(m.joint_drift_rad->data(), m.joint_drift_rad->data() + m.joint_drift_rad->size());
+  if (outcome.plan) {
+    j = PlanJson(outcome.plan->result);
   } else {
-    j["joint_drift_rad"] = nullptr;
+    const planner::PathMetrics& m = outcome.metrics;
+    j["drift_per_cycle_rad"] = m.drift_per_cycle_rad;
+    j["final_drift_rad"] = m.final_drift_rad ? nlohmann::json(*m.final_drift_rad) : nlohmann::json(nullptr);
+    if (m.joint_drift_rad) {
+      j["joint_drift_rad"] = std::vector<double>(m.joint_drift_rad->data(), m.joint_drift_rad->data() + m.joint_drift_rad->size());
+    } else {
+      j["joint_drift_rad"] = nullptr;
+    }
+    j["solve_us"] = {{"mean", m.solve_time.mean_us}, {"median", m.solve_time.median_us}, {"p99", m.solve_time.p99_us}};
+    j["max_position_error_m"] = m.max_position_error_m;
+    j["max_rotation_error_rad"] = m.max_rotation_error_rad;
+    j["failures"] = m.failures;
+    j["strict_failures"] = m.strict_failures;
+    j["elbow_max_displacement_mm"] = m.elbow_max_displacement_mm;
+    j["elbow_path_length_mm"] = m.elbow_path_length_mm;
+    j["w_avg"] = m.w_avg;
   }
-  j["solve_us"] = {{"mean", m.solve_time.mean_us}, {"median", m.solve_time.median_us}, {"p99", m.solve_time.p99_us}};
-  j["max_position_error_m"] = m.max_position_error_m;
-  j["max_rotation_error_rad"] = m.max_rotation_error_rad;
-  j["failures"] = m.failures;
-  j["strict_failures"] = m.strict_failures;
-  j["elbow_max_displacement_mm"] = m.elbow_max_displacement_mm;
-  j["elbow_path_length_mm"] = m.elbow_path_length_mm;
-  j["w_avg"] = m.w_avg;
   if (outcome.clearance) {
     const TrajectoryClearance& c = *outcome.clearance;
     const auto& links = results.geometry->links();
@@ -108,7 +178,7 @@ nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::Ru
     j["motion_checks"] = c.motion_checks;
     // Points the solver did not solve keep the last solved joints: their clearance is measured, but the
     // path is not the task's.
-    j["unsolved_points"] = m.failures;
+    j["unsolved_points"] = outcome.metrics.failures;
   }
   if (outcome.start_motion) {
     const MotionCheckResult& s = *outcome.start_motion;
@@ -204,11 +274,14 @@ nlohmann::json SceneJson(const planner::SceneSpec& scene, const RobotGeometry& g
   return j;
 }
 
-std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
-  std::string out = "x_m,y_m\n";
+namespace {
+
+// The obstacles' outlines projected onto the base frame's coordinates (a, b), under `header`.
+std::string SceneOutlineCsv(const planner::SceneSpec& scene, int a_axis, int b_axis, const char* header) {
+  std::string out = std::string(header) + "\n";
   auto point = [&](const Eigen::Vector3d& p) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.9g,%.9g\n", p.x(), p.y());
+    std::snprintf(buf, sizeof buf, "%.9g,%.9g\n", p[a_axis], p[b_axis]);
     out += buf;
   };
   auto segment = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -244,7 +317,14 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
         }
         break;
       }
-      case ObstacleShape::kSphere: circle(Eigen::Isometry3d(Eigen::Translation3d(X.translation())), o.radius_m, 0.0); break;
+      case ObstacleShape::kSphere: {
+        // Its outline in the view: a circle about the axis the view looks along.
+        Eigen::Isometry3d view = Eigen::Isometry3d(Eigen::Translation3d(X.translation()));
+        const int look = 3 - a_axis - b_axis;
+        if (look != 2) view.linear() = Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::Unit(look == 0 ? 1 : 0)));
+        circle(view, o.radius_m, 0.0);
+        break;
+      }
       case ObstacleShape::kCylinder:
       case ObstacleShape::kCapsule:
         circle(X, o.radius_m, -0.5 * o.length_m);
@@ -264,6 +344,11 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
   }
   return out;
 }
+
+}  // namespace
+
+std::string SceneTopViewCsv(const planner::SceneSpec& scene) { return SceneOutlineCsv(scene, 0, 1, "x_m,y_m"); }
+std::string SceneSideViewCsv(const planner::SceneSpec& scene) { return SceneOutlineCsv(scene, 0, 2, "x_m,z_m"); }
 
 std::string SimulationCsv(const physics::ScrewSimulationResult& result) {
   std::string out = "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m\n";
@@ -343,6 +428,113 @@ nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec) {
   j["gripper_urdf"] = spec.gripper_urdf;
   j["bolt_urdf"] = spec.bolt_urdf;
   return j;
+}
+
+nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
+                             const std::string& machine) {
+  const auto& outcomes = results.solvers;
+  const planner::CartesianPath& path = results.path;
+  const bool plan = s.spec.kind() == planner::RunKind::kPlan;
+  fs::create_directories(dir);
+  for (const auto& o : outcomes) {
+    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(),
+                        o.plan ? PlanTrajectoryCsv(*s.model, *o.plan) : TrajectoryCsv(*s.model, path, o));
+    if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
+    if (o.simulation) WriteFileAtomically((dir / ("simulation_" + o.label + ".csv")).string(), SimulationCsv(*o.simulation));
+  }
+  if (s.spec.scene) {
+    WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
+    if (plan) WriteFileAtomically((dir / "scene_sideview.csv").string(), SceneSideViewCsv(*s.spec.scene));
+  }
+  if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
+  nlohmann::json j;
+  j["schema_version"] = kResultsSchemaVersion;
+  j["scenario"] = s.name;
+  j["description"] = s.description;
+  j["file"] = s.file;
+  j["task"] = planner::TaskName(s.spec);
+  if (plan) {
+    const planner::PlanRequest& r = s.spec.plan->request;
+    j["planner"] = r.planner;
+    j["seed"] = r.seed;
+    j["time_limit_s"] = r.time_limit_s;
+    j["max_iterations"] = r.max_iterations ? nlohmann::json(*r.max_iterations) : nlohmann::json(nullptr);
+    j["clearance_margin_m"] = r.clearance_margin_m;
+    j["simplify"] = r.simplify;
+    j["tolerance"] = r.constraint.tolerance;
+    j["newton_tolerance"] = planner::OmplDefaultProjectionTolerance();
+    j["start_joints"] = Values(s.spec.initial_joints);
+    // The goal as planned (a pose goal solved by the SRS IK): every projection plans the same one.
+    if (!outcomes.empty() && outcomes.front().plan) j["goal_joints"] = Values(outcomes.front().plan->request.goal);
+  } else {
+    j["points"] = path.size();
+    j["points_per_cycle"] = path.points_per_cycle;
+    j["cycles"] = path.cycles;
+    j["closed"] = path.closed;
+    j["drift_measured_at"] = path.closed ? kDriftMeasuredAt : "not measured: the path is open";
+  }
+  j["tolerances"] = {{"position_m", s.spec.ik.position_tolerance_m}, {"rotation_rad", s.spec.ik.rotation_tolerance_rad}};
+  j["initial_joints_urdf"] = Values(s.spec.initial_joints);
+  j["machine"] = machine;
+  // The robot as loaded, so that results can be re-read with the same model (srsplan report).
+  j["robot"] = {{"urdf", fs::absolute(s.robot.urdf).lexically_normal().string()},
+                {"base_link", s.model->base_link()},
+                {"tip_link", s.model->tip_link()},
+                {"package_path", s.robot.package_path},
+                {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
+  // The registered name of the solver that ran under each label (its name(), from the registry; a
+  // plan's projection).
+  nlohmann::json names = nlohmann::json::object();
+  for (const auto& o : outcomes) names[o.label] = o.solver_name;
+  j["solver_names"] = names;
+  if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, *results.geometry);
+  nlohmann::json solvers = nlohmann::json::object();
+  for (const auto& o : outcomes) solvers[o.label] = SolverMetricsJson(o, results);
+  j["solvers"] = solvers;
+  if (s.spec.simulate) {
+    j["simulation_settings"] = SimulationSettingsJson(*s.spec.simulate);
+    nlohmann::json sim = nlohmann::json::object();
+    for (const auto& o : outcomes) {
+      if (o.simulation) sim[o.label] = SimulationJson(*o.simulation);
+    }
+    j["simulation"] = sim;
+  }
+  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
+  if (s.plots) {
+    PlotSpec spec;
+    spec.title = s.run_name.empty() ? s.name : s.run_name;
+    for (const auto& o : outcomes) {
+      if (!plan || o.plan->result.solved()) spec.labels.push_back(o.label);
+    }
+    spec.num_joints = s.model->num_joints();
+    spec.closed = path.closed;
+    spec.plan = plan;
+    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task) && !plan;
+    spec.scene = s.spec.scene.has_value();
+    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
+    spec.simulation = s.spec.simulate.has_value();
+    if (!spec.labels.empty()) WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
+  }
+  return j;
+}
+
+void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const fs::path& dir,
+                    const std::string& machine) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.runs.size() && i < metrics.size(); ++i) {
+    const Scenario& s = plan.runs[i];
+    runs.push_back({{"dir", s.run_name},
+                    {"scenario", s.name},
+                    {"position_tolerance_m", s.spec.ik.position_tolerance_m},
+                    {"solvers", metrics[i]["solvers"]}});
+  }
+  nlohmann::json j;
+  j["schema_version"] = kResultsSchemaVersion;
+  j["scenario"] = plan.name;
+  j["file"] = plan.file;
+  j["machine"] = machine;
+  j["runs"] = runs;
+  WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
 }
 
 }  // namespace srsplan::scenario

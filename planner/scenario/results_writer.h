@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,8 +12,35 @@
 #include "planner/path_metrics.h"
 #include "planner/path_runner.h"
 #include "planner/run_pipeline.h"
+#include "planner/scenario/scenario_loader.h"
+#include "planner/simulation_spec.h"
+#include "scene/physics/screw_simulation.h"
 
 namespace srsplan::scenario {
+
+/**
+ * @file
+ * The results folder of a run, one writer for every kind of run (docs/results-schema.md): the files of
+ * each solver (trajectory_<label>.csv; with a scene clearance_<label>.csv; simulated simulation_<label>.csv),
+ * the scene's outlines, drift.csv for closed paths, metrics.json and plots.gp.
+ */
+
+/** Version of metrics.json's schema (its top-level `schema_version`); raised when a key changes meaning
+ *  or goes away. */
+inline constexpr int kResultsSchemaVersion = 1;
+
+/**
+ * Writes one run's files into `dir` (an existing folder: a StagedDirectory's path, or its sub-folder for a
+ * sweep's run; every file is written atomically) and returns metrics.json's object. `machine` is
+ * MachineDescription(). Throws std::runtime_error naming a file that cannot be written.
+ */
+nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& results, const std::filesystem::path& dir,
+                             const std::string& machine);
+
+/** Writes a sweep's sweep.json into `dir`: the sweep's name, file, machine and per run its folder, scenario,
+ *  position tolerance and solvers' metrics (`metrics`, as WriteRunFiles returned them, in plan.runs' order). */
+void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::filesystem::path& dir,
+                    const std::string& machine);
 
 using planner::SolverOutcome;
 
@@ -36,11 +64,15 @@ struct TrajectoryColumns {
  */
 std::string TrajectoryCsv(const RobotModel& model, const planner::CartesianPath& path, const SolverOutcome& outcome);
 
+/** A plan's trajectory_<projection>.csv: one row per interpolated state: `index, q1_rad..qn_rad, x_m, y_m,
+ *  z_m` (the constrained tool point, base frame) and `violation` (|F| of the constraint). */
+std::string PlanTrajectoryCsv(const RobotModel& model, const planner::PlanOutcome& plan);
+
 /** drift.csv: cycle k = 1..cycles and ||Θ(k) - Θ(0)||_2 of each solver (closed paths only). */
 std::string DriftCsv(const std::vector<SolverOutcome>& outcomes);
 
-/** The per-solver object of metrics.json, with exactly the key names the README documents (the
- *  clearance keys and `q0_search` when the run has a scene). */
+/** The per-solver object of metrics.json (docs/results-schema.md): a path's figures or a plan's result,
+ *  and the clearance keys when the run has a scene (`q0_search` with `q0: auto`). */
 nlohmann::json SolverMetricsJson(const SolverOutcome& outcome, const planner::RunResults& results);
 
 /** clearance_<label>.csv: one row per path point: `index, min_clearance_m, elbow_clearance_m,
@@ -55,6 +87,8 @@ nlohmann::json SceneJson(const planner::SceneSpec& scene, const RobotGeometry& g
 /** scene_topview.csv: the obstacles' outlines seen from above (x_m, y_m; a blank line between
  *  polylines), for the plots. */
 std::string SceneTopViewCsv(const planner::SceneSpec& scene);
+/** scene_sideview.csv (plans): the same seen from the side (x_m, z_m). */
+std::string SceneSideViewCsv(const planner::SceneSpec& scene);
 
 /** simulation_<label>.csv: the physics run's time series, one row per sample: `time_s, phase, stroke,
  *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m`. */

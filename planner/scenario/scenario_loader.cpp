@@ -169,35 +169,36 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
   rest.Read(ctx, root, "", b);
   if (plan_task) {
     if (Has(root, "solvers")) doc.Fail("solvers", "not used by task kind plan (its runs are task.projections)");
-    if (!ctx.srs) doc.Fail("task.kind", "plan needs an SRS arm (its projection and sampler are the SRS IK): " + ctx.srs_error);
-    s.plan = ReadPlanTask(ctx, task, s.spec.initial_joints);
-    s.spec.name = s.name;
-    return s;
-  }
-  if (b->sweep_tolerance_m) s.spec.ik.position_tolerance_m = *b->sweep_tolerance_m;
-  if (b->sweep_solvers) {
-    Ctx sweep_ctx{*b->sweep_doc, ctx.model, ctx.srs, ctx.srs_error};
-    s.spec.solvers = Solvers(sweep_ctx, *b->sweep_solvers, s.spec.ik, s.spec.srs_tolerance_m, b->options->solvers);
+    if (b->options && !b->options->solvers.empty()) {
+      throw ScenarioError("--solvers: " + doc.file() + " is a plan (task kind plan): its runs are task.projections");
+    }
+    if (b->sweep_tolerance_m) doc.Fail("task.kind", "a sweep runs path tasks only, not a plan");
+    s.spec.plan = ReadPlanTask(ctx, task, s.spec.initial_joints);
   } else {
-    s.spec.solvers = Solvers(ctx, Child(root, "solvers"), s.spec.ik, s.spec.srs_tolerance_m, b->options->solvers);
+    if (b->sweep_tolerance_m) s.spec.ik.position_tolerance_m = *b->sweep_tolerance_m;
+    if (b->sweep_solvers) {
+      Ctx sweep_ctx{*b->sweep_doc, ctx.model, ctx.srs, ctx.srs_error};
+      s.spec.solvers = Solvers(sweep_ctx, *b->sweep_solvers, s.spec.ik, s.spec.srs_tolerance_m, b->options->solvers);
+    } else {
+      s.spec.solvers = Solvers(ctx, Child(root, "solvers"), s.spec.ik, s.spec.srs_tolerance_m, b->options->solvers);
+    }
+    s.spec.task = ReadTask(ctx, Child(root, "task"), s.spec.initial_joints);
   }
-  s.spec.task = ReadTask(ctx, Child(root, "task"), s.spec.initial_joints);
   s.spec.name = s.name;
   if (b->simulate.enabled || (b->options && b->options->simulate)) {
-    if (!std::holds_alternative<planner::ScrewTask>(s.spec.task)) {
-      doc.Fail(Has(root, "simulate") ? "simulate.enabled" : "task.kind",
-               "the physics world plays screw tasks only (task.kind: screw)");
-    }
     planner::SimulationSpec sim = b->simulate.spec;
     if (sim.gripper_urdf.empty()) sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
     if (sim.bolt_urdf.empty()) sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
     s.spec.simulate = sim;
   }
-  for (const auto& entry : s.spec.solvers) {
-    if (entry.q0_auto && !s.spec.scene) {
-      doc.Fail("solvers." + entry.label + ".q0", "auto needs a scene (a scene or scene_file section): it maximises the "
-                                                 "clearance to its obstacles");
-    }
+  // The checks of the run as a whole (planner::Validate), in the file's terms.
+  if (const auto problem = planner::Validate(s.spec)) {
+    std::string field = problem->field;
+    // `--simulate` asked for the physics check the task does not allow: the task's kind is to blame.
+    if (field == "simulate.enabled" && !Has(root, "simulate")) field = "task.kind";
+    const std::string advice =
+        problem->model_error ? RobotAdvice(*problem->model_error, RobotArgsContext::kScenarioFile) : std::string();
+    doc.Fail(field, problem->message + advice);
   }
   return s;
 }

@@ -37,10 +37,9 @@ struct Scenario {
   RobotArgs robot;
   /** The loaded robot; its address is stable (spec.model points at it). */
   std::unique_ptr<const RobotModel> model;
+  /** The run: a path task with its solvers, or (`task: {kind: plan}`) a planning query in spec.plan;
+   *  validated (planner::Validate). */
   planner::RunSpec spec;
-  /** Set for `task: {kind: plan}`: a constrained planning query (spec's task, solvers unused; spec's
-   *  initial joints and scene still hold the start and the obstacles). */
-  std::optional<planner::PlanTaskSpec> plan;
   bool plots{true};
 };
 

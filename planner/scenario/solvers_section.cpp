@@ -59,7 +59,6 @@ planner::SolverRunSpec ParseSolver(Ctx& ctx, const std::string& label, const YAM
       break;
     }
     case SolverFamily::kSrs: {
-      if (!ctx.srs) doc.Fail(name_field, "the SRS IK needs an SRS arm: " + ctx.srs_error);
       if (!c.srs.epsilon_tol_m) c.srs.epsilon_tol_m = ik.position_tolerance_m;
       const bool exact = b.exact.value_or(spec->srs_exact);
       const bool fallback = b.fallback.value_or(spec->srs_fallback);

@@ -14,7 +14,6 @@ struct TaskBuild {
 
 namespace {
 
-constexpr long long kMaxPathPoints = 10'000'000;
 
 template <class K>
 K& As(TaskBuild* b) {
@@ -185,17 +184,6 @@ const Section<TaskBuild>& WaypointsSection() {
   return s;
 }
 
-long long PathPoints(const planner::CartesianTask& task) {
-  struct Visitor {
-    long long operator()(const planner::CircleTask& t) const { return 1LL * t.points_per_cycle * t.cycles; }
-    long long operator()(const planner::SquareTask& t) const { return 1LL * t.points_per_cycle * t.cycles; }
-    long long operator()(const planner::ScrewTask& t) const { return 1LL * t.strokes * (t.screw_points + t.reset_points); }
-    long long operator()(const planner::JointLineTask& t) const { return t.points; }
-    long long operator()(const planner::WaypointsTask& t) const { return 1LL * static_cast<long long>(t.p_BT.size()) * t.cycles; }
-  };
-  return std::visit(Visitor{}, task);
-}
-
 }  // namespace
 
 const std::vector<TaskKindEntry>& TaskKinds() {
@@ -233,10 +221,6 @@ planner::CartesianTask ReadTask(Ctx& ctx, const YAML::Node& node, const Eigen::V
   b.task = entry.make();
   b.q_init = &q_init;
   entry.section().Read(ctx, node, "task", &b);
-  const long long points = PathPoints(b.task);
-  if (points > kMaxPathPoints) {
-    doc.Fail("task", "the path would have " + std::to_string(points) + " points (at most " + std::to_string(kMaxPathPoints) + ")");
-  }
   return b.task;
 }
 
