@@ -66,6 +66,23 @@ TEST(BenchClearance, WritesTheFiguresAndRepeatsThemForTheSameSeed) {
   EXPECT_NE(by_seed[0], by_seed[1]) << "another seed, other scenes";
 }
 
+TEST(BenchClearance, TheFilesSelfCollisionSettingsHoldAsInRun) {
+  // Links 1 and 2 touch at their joint: checked always (scene.self_collision.check), every configuration
+  // collides with itself. run refuses the start; so must the benchmark, which plans the same scene.
+  ScopedTempDir tmp("bench_clearance");
+  const std::string scenario = SRSPLAN_SOURCE_DIR "/scenarios/screw.yaml";
+  const std::string touching = " --set 'scene.self_collision.check=[[iiwa_link_1, iiwa_link_2]]'";
+  const auto run = RunSrsplan(tmp.path(), "run '" + scenario + "' --out '" + (tmp / "out").string() + "'" + touching +
+                                              " --set task.screw_points=40 --set task.reset_points=20 --solvers srs --quiet");
+  const auto bench = RunSrsplan(tmp.path(), "bench clearance '" + scenario + "'" + kShort + touching);
+  const std::string refusal = "screw.yaml: initial_joints: the start configuration collides with itself: links "
+                              "'iiwa_link_1' and 'iiwa_link_2'";
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, ::testing::HasSubstr(refusal));
+  EXPECT_EQ(bench.exit_code, 1);
+  EXPECT_THAT(bench.err, ::testing::HasSubstr(refusal));
+}
+
 TEST(BenchClearance, BadArguments) {
   ScopedTempDir tmp("bench_clearance");
   const std::string scenario = SRSPLAN_SOURCE_DIR "/scenarios/screw_near_pillar.yaml";

@@ -95,15 +95,16 @@ struct CliRun {
   std::string err;
 };
 
-/** Runs `srsplan ARGS` (SRSPLAN_BINARY) with ROS_PACKAGE_PATH unset (so the caller's environment does not
+/** Runs the program `binary` with `args` with ROS_PACKAGE_PATH unset (so the caller's environment does not
  *  change the outcome) and `env` prepended (e.g. "PATH=... "), stdout and stderr captured to files in
  *  `dir` (so stderr is not a terminal), which are removed again. */
-inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+inline CliRun RunProgram(const std::filesystem::path& dir, const std::string& binary, const std::string& args,
+                         const std::string& env = "") {
   static std::atomic<int> counter{0};
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::filesystem::path out = dir / ("stdout_" + tag + ".txt"), err = dir / ("stderr_" + tag + ".txt");
-  const std::string command = "env -u ROS_PACKAGE_PATH " + env + "'" SRSPLAN_BINARY "' " + args + " > '" +
-                              out.string() + "' 2> '" + err.string() + "'";
+  const std::string command = "env -u ROS_PACKAGE_PATH " + env + "'" + binary + "' " + args + " > '" + out.string() +
+                              "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -112,6 +113,11 @@ inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& ar
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return run;
+}
+
+/** Runs `srsplan ARGS` (SRSPLAN_BINARY), as RunProgram. */
+inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  return RunProgram(dir, SRSPLAN_BINARY, args, env);
 }
 
 /** Options that find the bundled iiwa meshes from a URDF written anywhere. */
