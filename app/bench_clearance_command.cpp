@@ -20,8 +20,12 @@ namespace srsplan::app {
 using namespace srsplan::scenario;  // the scenario library: loading, results files
 
 int RunBenchClearance(const BenchClearanceArgs& args) {
-  if (args.scenes <= 0) throw std::invalid_argument("--random-obstacles: expected a positive number of scenes");
-  if (args.obstacles_per_scene <= 0) throw std::invalid_argument("--obstacles-per-scene: expected a positive number");
+  if (auto bad = bench::kRandomScenesRange.Check(args.scenes, std::to_string(args.scenes))) {
+    throw std::invalid_argument("--random-obstacles: " + *bad);
+  }
+  if (auto bad = bench::kObstaclesPerSceneRange.Check(args.obstacles_per_scene, std::to_string(args.obstacles_per_scene))) {
+    throw std::invalid_argument("--obstacles-per-scene: " + *bad);
+  }
   LoadOptions load;
   load.set = args.set;
   load.solvers = SplitSolverLabels(args.solvers);

@@ -16,8 +16,19 @@
 #include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
 #include "ik/robot_model.h"
+#include "planner/value_range.h"
 
 namespace {
+
+// A flag checked against the range of the scenario key it stands for (the same message).
+CLI::Validator InRange(const srsplan::planner::ValueRange& range) {
+  return CLI::Validator(
+      [&range](std::string& text) {
+        const auto parsed = range.Parse(text);
+        return parsed.value ? std::string() : parsed.error;
+      },
+      range.Text());
+}
 
 void AddRobotOptions(CLI::App* cmd, srsplan::scenario::RobotArgs* robot) {
   cmd->add_option("--urdf", robot->urdf, "Robot URDF (default: the bundled LBR iiwa 14 R820)");
@@ -27,7 +38,7 @@ void AddRobotOptions(CLI::App* cmd, srsplan::scenario::RobotArgs* robot) {
                   "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
   cmd->add_option("--srs-tolerance-mm", robot->srs_tolerance_mm,
                   "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(srsplan::planner::kSrsToleranceMmRange))
       ->capture_default_str();
 }
 
@@ -119,7 +130,7 @@ int main(int argc, char** argv) {
                         "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
   model_cmd->add_option("--srs-tolerance-mm", model.robot.srs_tolerance_mm,
                         "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(srsplan::planner::kSrsToleranceMmRange))
       ->capture_default_str();
   model_cmd->add_option("--json", model.json_path, "Write the report as JSON to this file (- for standard output)");
 

@@ -8,18 +8,22 @@
 namespace srsplan::planner {
 namespace {
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+// An end of a range: whole numbers in full (1000000, not 1e+06).
+std::string Fmt(double v, bool integer) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, integer ? "%.0f" : "%.6g", v);
   return buf;
 }
 
-std::string WithUnit(double v, const char* unit) { return Fmt(v) + (*unit ? std::string(" ") + unit : std::string()); }
+std::string WithUnit(double v, bool integer, const char* unit) {
+  return Fmt(v, integer) + (*unit ? std::string(" ") + unit : std::string());
+}
 
 }  // namespace
 
 std::string ValueRange::Text() const {
-  return std::string(min_open ? "(" : "[") + Fmt(min) + ", " + Fmt(max) + "]" + (*unit ? std::string(" ") + unit : "");
+  return std::string(min_open ? "(" : "[") + Fmt(min, integer) + ", " + Fmt(max, integer) + "]" +
+         (*unit ? std::string(" ") + unit : "");
 }
 
 std::string ValueRange::Expected() const {
@@ -37,9 +41,9 @@ std::optional<std::string> ValueRange::Check(double value, const std::string& wr
   const bool low = min_open ? !(value > min) : !(value >= min);
   if (low) {
     if (min == 0.0 || (integer && min == 1.0)) return "expected " + Expected() + ", got " + written;
-    return std::string("expected ") + (min_open ? "more than " : "at least ") + WithUnit(min, unit) + ", got " + written;
+    return std::string("expected ") + (min_open ? "more than " : "at least ") + WithUnit(min, integer, unit) + ", got " + written;
   }
-  if (!(value <= max)) return "expected at most " + WithUnit(max, unit) + ", got " + written;
+  if (!(value <= max)) return "expected at most " + WithUnit(max, integer, unit) + ", got " + written;
   if (integer && value != std::floor(value)) return "expected " + Expected() + ", got " + written;
   return std::nullopt;
 }

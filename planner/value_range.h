@@ -60,10 +60,14 @@ inline constexpr ValueRange kMeshScaleRange{0.0, 1e3, true, false, ""};
 // Bounds on the work a run can be asked for.
 /** TRAC-IK's time budget per point (ms): 2,001 points at the bound take at most about 33 minutes. */
 inline constexpr ValueRange kTracIkTimeoutMsRange{0.0, 1000.0, true, false, "ms"};
-/** Random configurations of the self-collision pair search. */
-inline constexpr ValueRange kSelfCollisionSamplesRange{0.0, 100000.0, false, true, ""};
+/** Random configurations of the self-collision pair search (about 4 us each on a 2-core EPYC under load,
+ *  so at most about 4 s). */
+inline constexpr ValueRange kSelfCollisionSamplesRange{0.0, 1e6, false, true, ""};
 /** The largest joint step of the motion check between path points (rad). */
 inline constexpr ValueRange kMotionStepRange{1e-4, 1.0, false, false, "rad"};
+/** How far axes that must meet may miss each other for an arm to count as SRS (mm): robot.srs_tolerance_mm
+ *  and --srs-tolerance-mm. */
+inline constexpr ValueRange kSrsToleranceMmRange{0.0, 100.0, true, false, "mm"};
 /** A planner's wall-time budget per plan (s). */
 inline constexpr ValueRange kPlanTimeLimitRange{0.0, 3600.0, true, false, "s"};
 /** A planner's iteration budget per plan. */

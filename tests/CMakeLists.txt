@@ -15,9 +15,17 @@ target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_S
 srsplan_warnings(srsplan_tests)
 # The report's browser test decodes chromium's screenshots with libpng and keeps them in the build folder.
 target_link_libraries(srsplan_tests PRIVATE PNG::PNG)
+# The scenario mutation test reads and writes YAML itself (the mutants).
+target_link_libraries(srsplan_tests PRIVATE yaml-cpp)
 target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test_outputs")
-# The CLI tests run the srsplan binary.
-add_dependencies(srsplan_tests srsplan)
+# The CLI tests run the srsplan binary and the bench programs (their arguments, not their timings).
+add_dependencies(srsplan_tests srsplan srsplan_physics_benchmark srsplan_plan_benchmark)
+target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_PHYSICS_BENCHMARK="$<TARGET_FILE:srsplan_physics_benchmark>"
+                                                 SRSPLAN_PLAN_BENCHMARK="$<TARGET_FILE:srsplan_plan_benchmark>")
+if(TARGET srsplan_scene_benchmark)
+  add_dependencies(srsplan_tests srsplan_scene_benchmark)
+  target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SCENE_BENCHMARK="$<TARGET_FILE:srsplan_scene_benchmark>")
+endif()
 gtest_discover_tests(srsplan_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 # Dependencies point one way (tools/check_layering.cmake): an #include or a link of ours that points up
 # the layering fails this test.

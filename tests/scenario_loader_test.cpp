@@ -381,16 +381,17 @@ TEST_F(LoaderTest, AnUnreachablePathIsThePipelinesErrorNamingTheTask) {
   }
 }
 
-TEST(ScenarioReference, TheReadmeTableIsTheFieldTable) {
-  // The README's "Scenario file reference" is generated from the loader's field table (srsplan
-  // reference prints it); this keeps the two from drifting apart.
-  const std::string readme = srsplan::testing::ReadText(SRSPLAN_SOURCE_DIR "/README.md");
+TEST(ScenarioReference, TheDocsTableIsTheFieldTable) {
+  // docs/scenario-files.md's key tables are generated from the loader's field table (srsplan reference
+  // prints them, tools/update_scenario_reference.sh splices them in); this keeps the two from drifting apart.
+  const std::string page = srsplan::testing::ReadText(SRSPLAN_SOURCE_DIR "/docs/scenario-files.md");
   const std::string begin = "<!-- scenario-reference:begin (srsplan reference) -->\n";
   const std::string end = "<!-- scenario-reference:end -->";
-  const auto a = readme.find(begin), b = readme.find(end);
+  const auto a = page.find(begin), b = page.find(end);
   ASSERT_NE(a, std::string::npos);
   ASSERT_NE(b, std::string::npos);
-  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), ScenarioReferenceMarkdown());
+  EXPECT_EQ(page.substr(a + begin.size(), b - a - begin.size()), ScenarioReferenceMarkdown())
+      << "regenerate it: tools/update_scenario_reference.sh";
 }
 
 TEST_F(LoaderTest, UnreadableFile) {

@@ -17,6 +17,7 @@
 #include "planner/run_pipeline.h"
 #include "planner/scenario/yaml_reader_internal.h"
 #include "planner/simulation_spec.h"
+#include "planner/value_range.h"
 #include "scene/collision_world.h"
 
 namespace srsplan::scenario::internal {
@@ -38,7 +39,16 @@ struct Field {
   std::function<void(Ctx&, const YAML::Node&, const std::string& field, T*)> read;
   /** What a missing required key should have been, for the message; empty = optional. */
   std::string required{};
+  /** The range its reader checks (planner/value_range.h), shown in the reference; null = none stated. */
+  const planner::ValueRange* range{nullptr};
 };
+
+/** `field` with the range its reader checks, for the reference (the reader names the same constant). */
+template <class T>
+Field<T> Ranged(const planner::ValueRange& range, Field<T> field) {
+  field.range = &range;
+  return field;
+}
 
 // A map of keys read into T: the allow-list of the map is exactly its fields' keys.
 template <class T>
@@ -67,8 +77,14 @@ struct Section {
 
 // A row of the reference tables.
 struct Row {
-  std::string field, default_text, meaning;
+  std::string field, default_text, range, meaning;
 };
+
+/** A field's range column: its range, or "". */
+template <class T>
+std::string RangeText(const Field<T>& f) {
+  return f.range ? f.range->Text() : std::string();
+}
 
 // Rows "label `path.key`" for every field of a section (the first skipped when it is a shared key).
 template <class T>
@@ -76,7 +92,7 @@ void AddRows(const Section<T>& section, const std::string& label, const std::str
              bool skip_first = false) {
   for (std::size_t i = skip_first ? 1 : 0; i < section.fields.size(); ++i) {
     const Field<T>& f = section.fields[i];
-    rows->push_back({label + "`" + path + f.key + "`", f.default_text, f.meaning});
+    rows->push_back({label + "`" + path + f.key + "`", f.default_text, RangeText(f), f.meaning});
   }
 }
 

@@ -16,21 +16,21 @@ namespace {
 Eigen::Isometry3d PoseFields(Ctx& c, const YAML::Node& n, const std::string& f) {
   internal::CheckMap(c.doc, n, f, {"position_m", "rpy_rad", "quaternion_wxyz"});
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  if (Has(n, "position_m")) X.translation() = internal::Vector3(c.doc, Child(n, "position_m"), Join(f, "position_m"));
+  if (Has(n, "position_m")) {
+    X.translation() = internal::Vector3In(c.doc, Child(n, "position_m"), Join(f, "position_m"), planner::kPositionRange);
+  }
   X.linear() = internal::Orientation(c.doc, n, f).toRotationMatrix();
   return X;
 }
 
-// A point and a direction ({point_m, KEY}); the direction must be nonzero.
+// A point and a direction ({point_m, KEY}); the direction nonzero, normalised.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> PointAndDirection(Ctx& c, const YAML::Node& n, const std::string& f,
                                                               const std::string& key) {
   internal::CheckMap(c.doc, n, f, {"point_m", key});
   if (!Has(n, "point_m")) c.doc.Fail(Join(f, "point_m"), "missing (expected [x, y, z])");
   if (!Has(n, key)) c.doc.Fail(Join(f, key), "missing (expected a nonzero vector [x, y, z])");
-  const Eigen::Vector3d p = internal::Vector3(c.doc, Child(n, "point_m"), Join(f, "point_m"));
-  const Eigen::Vector3d d = internal::Vector3(c.doc, Child(n, key), Join(f, key));
-  if (!(d.norm() > 1e-9)) c.doc.Fail(Join(f, key), "expected a nonzero vector, got [0, 0, 0]");
-  return {p, d};
+  const Eigen::Vector3d p = internal::Vector3In(c.doc, Child(n, "point_m"), Join(f, "point_m"), planner::kPositionRange);
+  return {p, internal::Direction(c.doc, Child(n, key), Join(f, key))};
 }
 
 std::vector<std::string> ProjectionNames() {
@@ -44,11 +44,9 @@ std::vector<std::string> ProjectionNames() {
 const Section<PlanBuild>& PlanConstraintSection() {
   using S = planner::ToolConstraintSpec;
   static const Section<PlanBuild> s{{
-      {"axis", "none", "`[x, y, z]`: the tool's z axis held along this direction, roll free (e.g. `[0, 0, -1]` pointing down)",
+      {"axis", "none", "`[x, y, z]`: the tool's z axis held along this direction (normalised), roll free (e.g. `[0, 0, -1]` pointing down)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
-         const Eigen::Vector3d d = internal::Vector3(c.doc, n, f);
-         if (!(d.norm() > 1e-9)) c.doc.Fail(f, "expected a nonzero vector, got [0, 0, 0]");
-         b->task.request.constraint.axis_B = d;
+         b->task.request.constraint.axis_B = internal::Direction(c.doc, n, f);
        }},
       {"orientation", "none", "`{rpy_rad: [r, p, y]}` or `{quaternion_wxyz: [...]}`: the whole tool rotation held",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
@@ -58,21 +56,22 @@ const Section<PlanBuild>& PlanConstraintSection() {
          if (!given) c.doc.Fail(f, "expected rpy_rad or quaternion_wxyz");
          b->task.request.constraint.orientation_B = q.toRotationMatrix();
        }},
-      {"plane", "none", "`{point_m, normal}`: the tool point on this plane",
+      {"plane", "none", "`{point_m, normal}`: the tool point on this plane (point_m's coordinates in [-100, 100] m)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          const auto pd = PointAndDirection(c, n, f, "normal");
          b->task.request.constraint.plane = S::Plane{pd.first, pd.second};
        }},
-      {"line", "none", "`{point_m, direction}`: the tool point on this line",
+      {"line", "none", "`{point_m, direction}`: the tool point on this line (point_m's coordinates in [-100, 100] m)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          const auto pd = PointAndDirection(c, n, f, "direction");
          b->task.request.constraint.line = S::Line{pd.first, pd.second};
        }},
-      {"tolerance", Num(S{}.tolerance), "‖F‖ at which a state satisfies the constraint (rad and m rows)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
-         b->task.request.constraint.tolerance = internal::Positive(c.doc, n, f);
-       }},
-      {"tool_offset", "identity", "`{position_m, rpy_rad}`: the tool frame in the tip link's frame",
+      Ranged(planner::kToleranceRange,
+             Field<PlanBuild>{"tolerance", Num(S{}.tolerance), "‖F‖ at which a state satisfies the constraint (rad and m rows)",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+                                b->task.request.constraint.tolerance = internal::NumberIn(c.doc, n, f, planner::kToleranceRange);
+                              }}),
+      {"tool_offset", "identity", "`{position_m, rpy_rad}`: the tool frame in the tip link's frame (position_m's coordinates in [-100, 100] m)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          b->task.request.constraint.X_TE = PoseFields(c, n, f);
        }},
@@ -90,8 +89,8 @@ const Section<PlanBuild>& PlanSection() {
          b->goal_joints = true;
        }},
       {"goal_pose", "goal_joints or goal_pose",
-       "`{position_m, rpy_rad, swivel_rad}`: the goal tool pose, solved by the SRS IK on the start's branch at this "
-       "swivel (default: the start's)",
+       "`{position_m, rpy_rad, swivel_rad}`: the goal tool pose (position_m's coordinates in [-100, 100] m), solved by "
+       "the SRS IK on the start's branch at this swivel (default: the start's)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          if (b->goal_joints) c.doc.Fail(f, "expected goal_joints or goal_pose, not both");
          internal::CheckMap(c.doc, n, f, {"position_m", "rpy_rad", "quaternion_wxyz", "swivel_rad"});
@@ -128,34 +127,41 @@ const Section<PlanBuild>& PlanSection() {
            b->task.projections.push_back(p);
          }
        }},
-      {"time_limit_s", Num(R{}.time_limit_s), "the planner's wall-time budget per projection",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
-         b->task.request.time_limit_s = internal::Positive(c.doc, n, f);
-       }},
-      {"max_iterations", "none", "also stop after this many planner iterations (a budget independent of speed)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
-         b->task.request.max_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1, 1'000'000'000));
-       }},
+      Ranged(planner::kPlanTimeLimitRange,
+             Field<PlanBuild>{"time_limit_s", Num(R{}.time_limit_s),
+                              "the planner's wall-time budget per projection (also `bench plan --time-limit`)",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+                                b->task.request.time_limit_s = internal::NumberIn(c.doc, n, f, planner::kPlanTimeLimitRange);
+                              }}),
+      Ranged(planner::kPlanIterationsRange,
+             Field<PlanBuild>{"max_iterations", "none",
+                              "also stop after this many planner iterations (a budget independent of speed)",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+                                b->task.request.max_iterations =
+                                    static_cast<int>(internal::NumberIn(c.doc, n, f, planner::kPlanIterationsRange));
+                              }}),
       {"seed", Int(R{}.seed), "OMPL's seed (ompl::RNG::setSeed): the same seed gives the same path",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          b->task.request.seed = static_cast<std::uint32_t>(internal::Integer(c.doc, n, f, 1, 0xFFFFFFFFLL));
        }},
-      {"clearance_margin_m", Num(R{}.clearance_margin_m), "valid states keep every link farther than this from the obstacles",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
-         b->task.request.clearance_margin_m = internal::NonNegative(c.doc, n, f);
-       }},
-      {"region", "a cube of the arm's reach around the shoulder",
+      Ranged(planner::kLengthRange,
+             Field<PlanBuild>{"clearance_margin_m", Num(R{}.clearance_margin_m),
+                              "valid states keep every link farther than this from the obstacles",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+                                b->task.request.clearance_margin_m = internal::NumberIn(c.doc, n, f, planner::kLengthRange);
+                              }}),
+      Ranged(planner::kPositionRange, Field<PlanBuild>{"region", "a cube of the arm's reach around the shoulder",
        "`{min_m: [x, y, z], max_m: [x, y, z]}`: where the SRS sampler draws tool points",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          internal::CheckMap(c.doc, n, f, {"min_m", "max_m"});
          if (!Has(n, "min_m") || !Has(n, "max_m")) c.doc.Fail(f, "expected {min_m: [x, y, z], max_m: [x, y, z]}");
-         planner::ToolRegion r{internal::Vector3(c.doc, Child(n, "min_m"), Join(f, "min_m")),
-                               internal::Vector3(c.doc, Child(n, "max_m"), Join(f, "max_m"))};
+         planner::ToolRegion r{internal::Vector3In(c.doc, Child(n, "min_m"), Join(f, "min_m"), planner::kPositionRange),
+                               internal::Vector3In(c.doc, Child(n, "max_m"), Join(f, "max_m"), planner::kPositionRange)};
          for (int i = 0; i < 3; ++i) {
            if (!(r.max_B[i] > r.min_B[i])) c.doc.Fail(Join(f, "max_m"), "expected every coordinate above min_m's");
          }
          b->task.request.sample_region = r;
-       }},
+       }}),
       {"simplify", YesNo(R{}.simplify), "simplify the solution on the constrained space before interpolating it",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          b->task.request.simplify = internal::Bool(c.doc, n, f);

@@ -51,25 +51,25 @@ const Section<RunBuild>& RobotSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
          b->collision = *ParseCollisionModel(internal::Choice(c.doc, n, f, {"capsules", "convex", "mesh"}));
        }},
-      {"srs_tolerance_mm", Num(RobotArgs{}.srs_tolerance_mm),
+      Ranged(planner::kSrsToleranceMmRange, Field<RunBuild>{"srs_tolerance_mm", Num(RobotArgs{}.srs_tolerance_mm),
        "how far axes that must meet may miss each other for the arm to count as SRS (answers are FK-checked)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
-         b->s->robot.srs_tolerance_mm = internal::Positive(c.doc, n, f);
-       }},
+         b->s->robot.srs_tolerance_mm = internal::NumberIn(c.doc, n, f, planner::kSrsToleranceMmRange);
+       }}),
   }};
   return s;
 }
 
 const Section<RunBuild>& TolerancesSection() {
   static const Section<RunBuild> s{{
-      {"position_m", Num(IkOptions{}.position_tolerance_m), "position tolerance of every solve and of the strict check",
+      Ranged(planner::kToleranceRange, Field<RunBuild>{"position_m", Num(IkOptions{}.position_tolerance_m), "position tolerance of every solve and of the strict check",
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
-         b->s->spec.ik.position_tolerance_m = internal::Positive(c.doc, n, f);
-       }},
-      {"rotation_rad", Num(IkOptions{}.rotation_tolerance_rad), "rotation tolerance of every solve and of the strict check",
+         b->s->spec.ik.position_tolerance_m = internal::NumberIn(c.doc, n, f, planner::kToleranceRange);
+       }}),
+      Ranged(planner::kToleranceRange, Field<RunBuild>{"rotation_rad", Num(IkOptions{}.rotation_tolerance_rad), "rotation tolerance of every solve and of the strict check",
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
-         b->s->spec.ik.rotation_tolerance_rad = internal::Positive(c.doc, n, f);
-       }},
+         b->s->spec.ik.rotation_tolerance_rad = internal::NumberIn(c.doc, n, f, planner::kToleranceRange);
+       }}),
   }};
   return s;
 }
@@ -247,6 +247,8 @@ using internal::ToleranceTag;
 }  // namespace
 
 ScenarioPlan LoadScenarioPlan(const std::string& path, const LoadOptions& options) {
+  // The file's name ends up in metrics.json, which holds UTF-8 only.
+  if (!internal::IsUtf8(path)) throw ScenarioError("the scenario file's name is not UTF-8 text");
   const Doc doc(path);
   YAML::Node root = internal::ReadYaml(path);
   ScenarioPlan plan;

@@ -28,13 +28,17 @@ void SetShape(Ctx& c, const std::string& f, ObstacleBuild* b) {
 const Section<ObstacleBuild>& RadiusLengthSection(bool with_length) {
   static const Section<ObstacleBuild> radius{{
       {"radius_m", "required", "> 0",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.radius_m = internal::Positive(c.doc, n, f); },
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         b->obstacle.radius_m = internal::NumberIn(c.doc, n, f, planner::kSizeRange);
+       },
        "a positive number"},
   }};
   static const Section<ObstacleBuild> radius_length{{
       radius.fields[0],
       {"length_m", "required", "> 0, along the obstacle's z axis (a capsule's segment; its caps add the radius)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.length_m = internal::Positive(c.doc, n, f); },
+       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+         b->obstacle.length_m = internal::NumberIn(c.doc, n, f, planner::kSizeRange);
+       },
        "a positive number"},
   }};
   return with_length ? radius_length : radius;
@@ -73,62 +77,65 @@ const Section<ObstacleBuild>& ObstacleSection() {
       {"name", "required", "names the obstacle in results and messages (unique)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) { b->obstacle.name = internal::Name(c.doc, n, f); },
        "a name"},
-      {"position_m", "[0, 0, 0]", "the obstacle frame's origin in the base frame",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
-         b->obstacle.X_BO.translation() = internal::Vector3(c.doc, n, f);
-       }},
+      Ranged(planner::kPositionRange,
+             Field<ObstacleBuild>{"position_m", "[0, 0, 0]", "the obstacle frame's origin in the base frame (each coordinate)",
+                                  [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+                                    b->obstacle.X_BO.translation() = internal::Vector3In(c.doc, n, f, planner::kPositionRange);
+                                  }}),
       {"rpy_rad", "[0, 0, 0]", "its orientation, URDF's R = Rz(yaw) Ry(pitch) Rx(roll) (or `quaternion_wxyz`)", nullptr},
       {"quaternion_wxyz", "[1, 0, 0, 0]", "its orientation as a quaternion (or `rpy_rad`)", nullptr},
-      {"box", "", "`{size_m: [x, y, z]}`: full edge lengths, centred on the frame",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
-         SetShape<ObstacleShape::kBox>(c, f, b);
-         internal::CheckMap(c.doc, n, f, {"size_m"});
-         if (!Has(n, "size_m")) c.doc.Fail(Join(f, "size_m"), "missing (expected [x, y, z])");
-         const Eigen::Vector3d size = internal::Vector3(c.doc, Child(n, "size_m"), Join(f, "size_m"));
-         for (int i = 0; i < 3; ++i) {
-           if (!(size[i] > 0)) c.doc.Fail(Index(Join(f, "size_m"), static_cast<std::size_t>(i)), "expected a positive number, got " + Fmt(size[i]));
-         }
-         b->obstacle.size_m = size;
-       }},
-      {"sphere", "", "`{radius_m}`",
+      Ranged(planner::kSizeRange,
+             Field<ObstacleBuild>{"box", "", "`{size_m: [x, y, z]}`: full edge lengths (each in the range), centred on the frame",
+                                  [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
+                                    SetShape<ObstacleShape::kBox>(c, f, b);
+                                    internal::CheckMap(c.doc, n, f, {"size_m"});
+                                    if (!Has(n, "size_m")) c.doc.Fail(Join(f, "size_m"), "missing (expected [x, y, z])");
+                                    b->obstacle.size_m =
+                                        internal::Vector3In(c.doc, Child(n, "size_m"), Join(f, "size_m"), planner::kSizeRange);
+                                  }}),
+      Ranged(planner::kSizeRange, Field<ObstacleBuild>{"sphere", "", "`{radius_m}`",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
          SetShape<ObstacleShape::kSphere>(c, f, b);
          RadiusLengthSection(false).Read(c, n, f, b);
-       }},
-      {"cylinder", "", "`{radius_m, length_m}` along the frame's z axis",
+       }}),
+      Ranged(planner::kSizeRange, Field<ObstacleBuild>{"cylinder", "", "`{radius_m, length_m}` along the frame's z axis",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
          SetShape<ObstacleShape::kCylinder>(c, f, b);
          RadiusLengthSection(true).Read(c, n, f, b);
-       }},
-      {"capsule", "", "`{radius_m, length_m}` along the frame's z axis",
+       }}),
+      Ranged(planner::kSizeRange, Field<ObstacleBuild>{"capsule", "", "`{radius_m, length_m}` along the frame's z axis",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
          SetShape<ObstacleShape::kCapsule>(c, f, b);
          RadiusLengthSection(true).Read(c, n, f, b);
-       }},
+       }}),
       {"plane", "", "`{}`: the half-space below the frame's x-y plane (normal +z), e.g. a table top",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
          SetShape<ObstacleShape::kPlane>(c, f, b);
          if (!n.IsNull()) internal::CheckMap(c.doc, n, f, {});
        }},
-      {"mesh", "", "`{file, scale: [sx, sy, sz]}`: STL, OBJ or DAE through assimp, the file relative to the scenario",
+      Ranged(planner::kMeshScaleRange, Field<ObstacleBuild>{"mesh", "", "`{file, scale: [sx, sy, sz]}`: STL, OBJ or DAE through assimp, the file relative to the scenario; the scaled mesh within 100 m of its frame",
        [](Ctx& c, const YAML::Node& n, const std::string& f, ObstacleBuild* b) {
          SetShape<ObstacleShape::kMesh>(c, f, b);
          internal::CheckMap(c.doc, n, f, {"file", "scale"});
          if (!Has(n, "file")) c.doc.Fail(Join(f, "file"), "missing (expected a mesh file)");
          b->obstacle.mesh_file = c.doc.Resolve(internal::Text(c.doc, Child(n, "file"), Join(f, "file")));
          if (Has(n, "scale")) {
-           const Eigen::Vector3d scale = internal::Vector3(c.doc, Child(n, "scale"), Join(f, "scale"));
-           for (int i = 0; i < 3; ++i) {
-             if (!(scale[i] > 0)) c.doc.Fail(Index(Join(f, "scale"), static_cast<std::size_t>(i)), "expected a positive number, got " + Fmt(scale[i]));
-           }
-           b->obstacle.scale = scale;
+           b->obstacle.scale = internal::Vector3In(c.doc, Child(n, "scale"), Join(f, "scale"), planner::kMeshScaleRange);
          }
          try {
            LoadObstacleMesh(&b->obstacle);
          } catch (const ModelError& e) {
            c.doc.Fail(Join(f, "file"), e.what());
          }
-       }},
+         // The scaled mesh is a size like any other: every vertex within the position range of its frame.
+         for (const Eigen::Vector3d& v : b->obstacle.mesh.vertices) {
+           if (v.cwiseAbs().maxCoeff() > planner::kPositionRange.max) {
+             c.doc.Fail(Join(f, "scale"), "expected the scaled mesh within " + Fmt(planner::kPositionRange.max) +
+                                              " m of its frame, got a vertex at [" + Fmt(v.x()) + ", " + Fmt(v.y()) + ", " +
+                                              Fmt(v.z()) + "] m");
+           }
+         }
+       }}),
   }};
   return s;
 }
@@ -140,10 +147,13 @@ const Section<planner::SceneSpec>& SelfCollisionSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
          b->world.self_collision.enabled = internal::Bool(c.doc, n, f);
        }},
-      {"samples", Int(S{}.samples), "random configurations that find the pairs never or always in contact (skipped)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
-         b->world.self_collision.samples = static_cast<int>(internal::Integer(c.doc, n, f, 0, 10'000'000));
-       }},
+      Ranged(planner::kSelfCollisionSamplesRange,
+             Field<planner::SceneSpec>{"samples", Int(S{}.samples),
+                                       "random configurations that find the pairs never or always in contact (skipped)",
+                                       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+                                         b->world.self_collision.samples = static_cast<int>(
+                                             internal::NumberIn(c.doc, n, f, planner::kSelfCollisionSamplesRange));
+                                       }}),
       {"seed", Int(static_cast<long long>(S{}.seed)), "seed of those samples",
        [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
          b->world.self_collision.seed = static_cast<std::uint64_t>(internal::Integer(c.doc, n, f, 0, 0x7FFFFFFFFFFFFFFFLL));
@@ -167,11 +177,12 @@ const Section<planner::SceneSpec>& SceneSection() {
          if (!n.IsSequence()) c.doc.Fail(f, "expected a list of obstacles, got " + internal::Describe(n));
          for (std::size_t i = 0; i < n.size(); ++i) b->obstacles.push_back(ReadObstacle(c, n[i], Index(f, i)));
        }},
-      {"margin_m", Num(CollisionWorldOptions{}.clearance_margin_m),
-       "a link within this of an obstacle counts as a collision (and is drawn red in the report)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
-         b->world.clearance_margin_m = internal::NonNegative(c.doc, n, f);
-       }},
+      Ranged(planner::kLengthRange,
+             Field<planner::SceneSpec>{"margin_m", Num(CollisionWorldOptions{}.clearance_margin_m),
+                                       "a link within this of an obstacle counts as a collision (and is drawn red in the report)",
+                                       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+                                         b->world.clearance_margin_m = internal::NumberIn(c.doc, n, f, planner::kLengthRange);
+                                       }}),
       {"ignore", "[]", "link-obstacle pairs `[{link, obstacle}, ...]` never checked (e.g. the base on the table)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
          if (!n.IsSequence()) c.doc.Fail(f, "expected a list of {link, obstacle}, got " + internal::Describe(n));
@@ -185,12 +196,13 @@ const Section<planner::SceneSpec>& SceneSection() {
        }},
       {"self_collision", "", "self-collision (fields below)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) { SelfCollisionSection().Read(c, n, f, b); }},
-      {"motion_step_rad", Num(MotionCheckOptions{}.max_step_rad),
-       "between path points the motion is checked at this largest joint step, so a collision between two samples "
-       "is not missed",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
-         b->check.motion.max_step_rad = internal::Positive(c.doc, n, f);
-       }},
+      Ranged(planner::kMotionStepRange,
+             Field<planner::SceneSpec>{"motion_step_rad", Num(MotionCheckOptions{}.max_step_rad),
+                                       "between path points the motion is checked at this largest joint step, so a "
+                                       "collision between two samples is not missed",
+                                       [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {
+                                         b->check.motion.max_step_rad = internal::NumberIn(c.doc, n, f, planner::kMotionStepRange);
+                                       }}),
       {"mesh_at_closest", YesNo(TrajectoryCheckOptions{}.mesh_at_closest),
        "also report the exact mesh distance at each path's closest point (`mesh_min_clearance_m`)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, planner::SceneSpec* b) {

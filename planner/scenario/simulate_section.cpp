@@ -4,6 +4,16 @@
 
 namespace srsplan::scenario::internal {
 
+namespace {
+
+// Physical ranges of the physics world's lengths, times and accelerations.
+constexpr planner::ValueRange kGravityRange{-100.0, 100.0, false, false, "m/s²"};
+constexpr planner::ValueRange kApproachLiftRange{0.0, 1.0, false, false, "m"};
+constexpr planner::ValueRange kOpenClearanceRange{0.0, 0.05, false, false, "m"};
+constexpr planner::ValueRange kGripperTimeRange{0.0, 60.0, true, false, "s"};
+
+}  // namespace
+
 const Section<SimulateBuild>& SimulateSection() {
   using P = physics::PhysicsSettings;
   using O = physics::ScrewSimulationOptions;
@@ -30,11 +40,10 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.settings.solver_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1, 100000));
        }},
-      {"gravity_m_s2", "[0, 0, -9.81]", "gravity in the base frame",
+      Ranged(kGravityRange, Field<SimulateBuild>{"gravity_m_s2", "[0, 0, -9.81]", "gravity in the base frame",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         const auto v = internal::Numbers(c.doc, n, f, 3);
-         b->spec.settings.gravity_m_s2 = Eigen::Vector3d(v[0], v[1], v[2]);
-       }},
+         b->spec.settings.gravity_m_s2 = internal::Vector3In(c.doc, n, f, kGravityRange);
+       }}),
       {"friction", Num(P{}.friction), "Coulomb coefficient of every collider (a pair uses the product)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.settings.friction = internal::NonNegative(c.doc, n, f);
@@ -69,28 +78,28 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.thread_friction_torque_nm = internal::NonNegative(c.doc, n, f);
        }},
-      {"open_clearance_m", Num(S{}.open_clearance_m), "gap between each pad and the head when the gripper opens between strokes",
+      Ranged(kOpenClearanceRange, Field<SimulateBuild>{"open_clearance_m", Num(S{}.open_clearance_m), "gap between each pad and the head when the gripper opens between strokes",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.open_clearance_m = internal::NonNegative(c.doc, n, f);
-       }},
+         b->spec.open_clearance_m = internal::NumberIn(c.doc, n, f, kOpenClearanceRange);
+       }}),
       {"speed_fraction", Num(O{}.speed_fraction), "joints move at most this fraction of their velocity limits, in (0, 1]",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          const double v = internal::Positive(c.doc, n, f);
          if (v > 1.0) c.doc.Fail(f, "expected a fraction in (0, 1], got " + Num(v));
          b->spec.options.speed_fraction = v;
        }},
-      {"approach_lift_m", Num(O{}.approach_lift_m), "the approach starts this far above the grip pose (m)",
+      Ranged(kApproachLiftRange, Field<SimulateBuild>{"approach_lift_m", Num(O{}.approach_lift_m), "the approach starts this far above the grip pose (m)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.approach_lift_m = internal::NonNegative(c.doc, n, f);
-       }},
-      {"close_time_s", Num(O{}.close_time_s), "time given to the gripper to close on the head (s)",
+         b->spec.options.approach_lift_m = internal::NumberIn(c.doc, n, f, kApproachLiftRange);
+       }}),
+      Ranged(kGripperTimeRange, Field<SimulateBuild>{"close_time_s", Num(O{}.close_time_s), "time given to the gripper to close on the head (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.close_time_s = internal::Positive(c.doc, n, f);
-       }},
-      {"open_time_s", Num(O{}.open_time_s), "time given to the gripper to open (s)",
+         b->spec.options.close_time_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
+       }}),
+      Ranged(kGripperTimeRange, Field<SimulateBuild>{"open_time_s", Num(O{}.open_time_s), "time given to the gripper to open (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.open_time_s = internal::Positive(c.doc, n, f);
-       }},
+         b->spec.options.open_time_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
+       }}),
       {"gripper_urdf", "the bundled gripper_2f85 URDF", "the gripper (relative to the scenario file)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.gripper_urdf = c.doc.Resolve(internal::Text(c.doc, n, f));

@@ -86,10 +86,10 @@ const Section<SolverBuild>& KdlSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.kdl.max_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1));
        }},
-      {"eps", "min(position_m, rotation_rad)", "KDL's eps on each twist component",
+      Ranged(planner::kToleranceRange, Field<SolverBuild>{"eps", "min(position_m, rotation_rad)", "KDL's eps on each twist component",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
-         b->config.kdl.eps = internal::Positive(c.doc, n, f);
-       }},
+         b->config.kdl.eps = internal::NumberIn(c.doc, n, f, planner::kToleranceRange);
+       }}),
   }};
   return s;
 }
@@ -97,10 +97,10 @@ const Section<SolverBuild>& KdlSection() {
 const Section<SolverBuild>& TracIkSection() {
   static const Section<SolverBuild> s{{
       SolverNameField(),
-      {"timeout_ms", Num(1e3 * TracIkOptions{}.timeout_s), "time budget per point",
+      Ranged(planner::kTracIkTimeoutMsRange, Field<SolverBuild>{"timeout_ms", Num(1e3 * TracIkOptions{}.timeout_s), "time budget per point",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
-         b->config.tracik.timeout_s = 1e-3 * internal::Positive(c.doc, n, f);
-       }},
+         b->config.tracik.timeout_s = 1e-3 * internal::NumberIn(c.doc, n, f, planner::kTracIkTimeoutMsRange);
+       }}),
       {"max_work", "none", "cap on a solve's work (Newton steps + SQP evaluations): a budget independent of the "
                            "machine's speed (with `workers: 1`, bit-reproducible)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
@@ -146,15 +146,15 @@ const Section<SolverBuild>& SrsSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.srs.eps1 = internal::Positive(c.doc, n, f);
        }},
-      {"epsilon_tol_m", "`tolerances.position_m`", "ε_tol of h and the bound of E (Eq. 39)",
+      Ranged(planner::kToleranceRange, Field<SolverBuild>{"epsilon_tol_m", "`tolerances.position_m`", "ε_tol of h and the bound of E (Eq. 39)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
-         b->config.srs.epsilon_tol_m = internal::Positive(c.doc, n, f);
-       }},
-      {"fixed_point_tol_m", Num(SrsSolverOptions{}.fixed_point_tol_m) + " (the paper's rule)",
+         b->config.srs.epsilon_tol_m = internal::NumberIn(c.doc, n, f, planner::kToleranceRange);
+       }}),
+      Ranged(planner::kLengthRange, Field<SolverBuild>{"fixed_point_tol_m", Num(SrsSolverOptions{}.fixed_point_tol_m) + " (the paper's rule)",
        "keep iterating h until the elbow moves less than this",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
-         b->config.srs.fixed_point_tol_m = internal::NonNegative(c.doc, n, f);
-       }},
+         b->config.srs.fixed_point_tol_m = internal::NumberIn(c.doc, n, f, planner::kLengthRange);
+       }}),
       {"exact_fixed_point", YesNo(SrsSolverOptions{}.exact_fixed_point) + " (true for `srs_exact*`)",
        "take h's limit point in closed form",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) { b->exact = internal::Bool(c.doc, n, f); }},

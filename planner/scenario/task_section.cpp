@@ -53,19 +53,22 @@ const Section<TaskBuild>& CircleSection() {
   using T = planner::CircleTask;
   static const Section<TaskBuild> s{{
       KindField(),
-      {"radius_m", "required", "> 0",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).radius_m = internal::Positive(c.doc, n, f); },
-       "a positive number"},
+      Ranged(planner::kPathSizeRange,
+             Field<TaskBuild>{"radius_m", "required", "the circle's radius",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
+                                As<T>(b).radius_m = internal::NumberIn(c.doc, n, f, planner::kPathSizeRange);
+                              },
+                              "a positive number"}),
       PlaneField<T>("`xy`, `yz` or `zx` (normal +z, +x, +y)"),
-      {"center_direction", "e2 of the plane (+y for xy)", "unit vector from the start to the centre, in the plane",
+      {"center_direction", "e2 of the plane (+y for xy)", "direction from the start to the centre, in the plane (normalised)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
-         const Eigen::Vector3d d = internal::Vector3(c.doc, n, f);
+         const Eigen::Vector3d d = internal::Direction(c.doc, n, f);
          const planner::PlaneAxes axes = planner::AxesOf(As<T>(b).plane);
-         if (d.norm() == 0 || std::abs(d.normalized().dot(axes.n)) > 1e-9) {
+         if (std::abs(d.dot(axes.n)) > 1e-9) {
            c.doc.Fail(f, std::string("expected a non-zero vector in the ") + planner::to_string(As<T>(b).plane) +
-                             " plane, got [" + Fmt(d.x()) + ", " + Fmt(d.y()) + ", " + Fmt(d.z()) + "]");
+                             " plane, got " + internal::Written(n));
          }
-         As<T>(b).center_direction = d.normalized();
+         As<T>(b).center_direction = d;
        }},
       DirectionField<T>("`ccw` or `cw`, seen from the normal's tip (from above for xy)"),
       {"points_per_cycle", Int(T{}.points_per_cycle), "≥ 3",
@@ -81,9 +84,12 @@ const Section<TaskBuild>& SquareSection() {
   using T = planner::SquareTask;
   static const Section<TaskBuild> s{{
       KindField(),
-      {"side_m", "required", "> 0; starts at a corner; ccw edges +e1, +e2, −e1, −e2 (+x, +y, −x, −y)",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).side_m = internal::Positive(c.doc, n, f); },
-       "a positive number"},
+      Ranged(planner::kPathSizeRange,
+             Field<TaskBuild>{"side_m", "required", "starts at a corner; ccw edges +e1, +e2, −e1, −e2 (+x, +y, −x, −y)",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
+                                As<T>(b).side_m = internal::NumberIn(c.doc, n, f, planner::kPathSizeRange);
+                              },
+                              "a positive number"}),
       PlaneField<T>("as for the circle"),
       DirectionField<T>("as for the circle"),
       {"points_per_cycle", Int(T{}.points_per_cycle), "a multiple of 4 (every corner is a point)",
@@ -121,10 +127,16 @@ const Section<TaskBuild>& ScrewSection() {
          As<T>(b).theta7_to_rad = range[1];
        },
        "[from, to]"},
-      {"pitch_m", Num(T{}.pitch_m), "descent per full turn (2π) of the tool",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).pitch_m = internal::NonNegative(c.doc, n, f); }},
-      {"lift_m", Num(T{}.lift_m), "rise while θ7 is reset between strokes",
-       [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) { As<T>(b).lift_m = internal::NonNegative(c.doc, n, f); }},
+      Ranged(planner::kLengthRange,
+             Field<TaskBuild>{"pitch_m", Num(T{}.pitch_m), "descent per full turn (2π) of the tool",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
+                                As<T>(b).pitch_m = internal::NumberIn(c.doc, n, f, planner::kLengthRange);
+                              }}),
+      Ranged(planner::kLengthRange,
+             Field<TaskBuild>{"lift_m", Num(T{}.lift_m), "rise while θ7 is reset between strokes",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
+                                As<T>(b).lift_m = internal::NumberIn(c.doc, n, f, planner::kLengthRange);
+                              }}),
       {"strokes", Int(T{}.strokes), "screwing strokes",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
          As<T>(b).strokes = static_cast<int>(internal::Integer(c.doc, n, f, 1));
@@ -160,7 +172,7 @@ const Section<TaskBuild>& WaypointsSection() {
   using T = planner::WaypointsTask;
   static const Section<TaskBuild> s{{
       KindField(),
-      {"poses", "required",
+      Ranged(planner::kPositionRange, Field<TaskBuild>{"poses", "required",
        "list of `{position_m: [x, y, z], rpy_rad: [r, p, y]}` or `quaternion_wxyz: [w, x, y, z]`; no orientation = Θ_init's",
        [](Ctx& c, const YAML::Node& n, const std::string& f, TaskBuild* b) {
          if (!n.IsSequence() || n.size() == 0) {
@@ -172,13 +184,14 @@ const Section<TaskBuild>& WaypointsSection() {
            const YAML::Node pose = n[i];
            internal::CheckMap(c.doc, pose, pf, {"position_m", "rpy_rad", "quaternion_wxyz"});
            if (!Has(pose, "position_m")) c.doc.Fail(Join(pf, "position_m"), "missing (expected [x, y, z])");
-           As<T>(b).p_BT.push_back(internal::Vector3(c.doc, Child(pose, "position_m"), Join(pf, "position_m")));
+           As<T>(b).p_BT.push_back(
+               internal::Vector3In(c.doc, Child(pose, "position_m"), Join(pf, "position_m"), planner::kPositionRange));
            bool given = false;
            const Eigen::Quaterniond q = internal::Orientation(c.doc, pose, pf, &given);
            As<T>(b).R_BT.push_back(given ? std::optional<Eigen::Quaterniond>(q) : std::nullopt);
          }
        },
-       "a list of poses"},
+       "a list of poses"}),
       CyclesField<T>("the list is visited `cycles` times; the path closes at the first pose"),
   }};
   return s;

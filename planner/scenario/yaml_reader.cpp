@@ -48,13 +48,61 @@ std::string Describe(const YAML::Node& node) {
   return node.Scalar();
 }
 
+std::string Written(const YAML::Node& node) {
+  if (node.IsDefined() && node.IsSequence()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      if (!node[i].IsScalar()) return Describe(node);
+      out += (i ? ", " : "") + Describe(node[i]);
+    }
+    return out + "]";
+  }
+  return Describe(node);
+}
+
+bool IsUtf8(const std::string& text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    int extra = 0;
+    unsigned int cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3;
+      cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + static_cast<std::size_t>(extra) >= n) return false;  // cut short
+    for (int k = 1; k <= extra; ++k) {
+      if ((s[i + static_cast<std::size_t>(k)] & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (s[i + static_cast<std::size_t>(k)] & 0x3F);
+    }
+    const unsigned int min_cp[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < min_cp[extra] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(extra) + 1;
+  }
+  return true;
+}
+
 namespace {
 bool IsPlainScalar(const YAML::Node& node) { return node.IsDefined() && node.IsScalar() && node.Tag() != "!"; }
 }  // namespace
 
 YAML::Node Child(const YAML::Node& node, const std::string& key) {
   const YAML::Node& c = node;  // const access never inserts
-  return node.IsMap() ? YAML::Node(c[key]) : YAML::Node();
+  if (!node.IsDefined() || !node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  YAML::Node value = c[key];  // yaml-cpp's "invalid" node when the key is missing: never handed out
+  return value.IsDefined() ? value : YAML::Node(YAML::NodeType::Undefined);
 }
 
 bool Has(const YAML::Node& node, const std::string& key) { return Child(node, key).IsDefined(); }
@@ -113,6 +161,30 @@ long long Integer(const Doc& doc, const YAML::Node& node, const std::string& fie
   doc.Fail(field, "expected " + expected + ", got " + Describe(node));
 }
 
+double NumberIn(const Doc& doc, const YAML::Node& node, const std::string& field, const planner::ValueRange& range) {
+  if (!IsPlainScalar(node)) doc.Fail(field, "expected " + range.Expected() + ", got " + Describe(node));
+  const planner::ValueRange::Parsed p = range.Parse(node.Scalar());
+  if (!p.value) doc.Fail(field, p.error);
+  return *p.value;
+}
+
+Eigen::Vector3d Vector3In(const Doc& doc, const YAML::Node& node, const std::string& field,
+                          const planner::ValueRange& range) {
+  if (!node.IsDefined() || !node.IsSequence() || node.size() != 3) {
+    doc.Fail(field, "expected a list of 3 numbers, got " + Describe(node));
+  }
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) v[static_cast<int>(i)] = NumberIn(doc, node[i], Index(field, i), range);
+  return v;
+}
+
+Eigen::Vector3d Direction(const Doc& doc, const YAML::Node& node, const std::string& field) {
+  const Eigen::Vector3d d = Vector3In(doc, node, field, planner::kDirectionComponentRange);
+  // stableNorm: [0, 1e308, -1] has a length, which the plain norm overflows to infinity.
+  if (!(d.stableNorm() >= 1e-9)) doc.Fail(field, "expected a nonzero direction (length at least 1e-9), got " + Written(node));
+  return d.stableNormalized();
+}
+
 bool Bool(const Doc& doc, const YAML::Node& node, const std::string& field) {
   if (IsPlainScalar(node)) {
     if (node.Scalar() == "true") return true;
@@ -123,6 +195,7 @@ bool Bool(const Doc& doc, const YAML::Node& node, const std::string& field) {
 
 std::string Text(const Doc& doc, const YAML::Node& node, const std::string& field) {
   if (!node.IsDefined() || !node.IsScalar()) doc.Fail(field, "expected text, got " + Describe(node));
+  if (!IsUtf8(node.Scalar())) doc.Fail(field, "expected text in UTF-8, got bytes that are not UTF-8");
   return node.Scalar();
 }
 

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "planner/scenario/scenario_error.h"
+#include "planner/value_range.h"
 
 namespace srsplan::scenario::internal {
 
@@ -33,8 +34,14 @@ std::string Fmt(double v);
 
 /** What a value looks like, for "got ..." in messages. */
 std::string Describe(const YAML::Node& node);
+/** A value as the file writes it, for "got ..." in messages: a scalar's text, a list of scalars as
+ *  `[a, b, c]`, otherwise Describe's words. */
+std::string Written(const YAML::Node& node);
+/** True when `text` is valid UTF-8 (no overlong forms, no surrogates, at most U+10FFFF). */
+bool IsUtf8(const std::string& text);
 
-/** node[key] without inserting; an undefined node when node is not a map or has no such key. */
+/** node[key] without inserting; an undefined (but valid) node when node is not a map or has no such key,
+ *  so that no yaml-cpp InvalidNode escapes a reader. */
 YAML::Node Child(const YAML::Node& node, const std::string& key);
 bool Has(const YAML::Node& node, const std::string& key);
 
@@ -47,7 +54,17 @@ double NonNegative(const Doc& doc, const YAML::Node& node, const std::string& fi
 /** An integer >= min_value and at most max_value. */
 long long Integer(const Doc& doc, const YAML::Node& node, const std::string& field, long long min_value,
                   long long max_value = 10'000'000);
+/** A number inside `range` (planner/value_range.h): the message of an out-of-range value is the range's,
+ *  the same a command-line flag with that range gives. */
+double NumberIn(const Doc& doc, const YAML::Node& node, const std::string& field, const planner::ValueRange& range);
+/** Three numbers, each inside `range`. */
+Eigen::Vector3d Vector3In(const Doc& doc, const YAML::Node& node, const std::string& field,
+                          const planner::ValueRange& range);
+/** A direction `[x, y, z]` (components in planner::kDirectionComponentRange, length at least 1e-9),
+ *  normalised without overflow; a shorter vector is refused, echoed as written. */
+Eigen::Vector3d Direction(const Doc& doc, const YAML::Node& node, const std::string& field);
 bool Bool(const Doc& doc, const YAML::Node& node, const std::string& field);
+/** A scalar as text; text that is not UTF-8 is refused (it would end up in metrics.json). */
 std::string Text(const Doc& doc, const YAML::Node& node, const std::string& field);
 std::string Choice(const Doc& doc, const YAML::Node& node, const std::string& field,
                    const std::vector<std::string>& choices);
