@@ -58,8 +58,9 @@ inline constexpr ValueRange kDirectionComponentRange{-1e6, 1e6, false, false, ""
 inline constexpr ValueRange kMeshScaleRange{0.0, 1e3, true, false, ""};
 
 // Bounds on the work a run can be asked for.
-/** TRAC-IK's time budget per point (ms): 2,001 points at the bound take at most about 33 minutes. */
-inline constexpr ValueRange kTracIkTimeoutMsRange{0.0, 1000.0, true, false, "ms"};
+/** TRAC-IK's time budget per point (ms), at most 10 minutes: a solve capped by its work instead (max_work,
+ *  a budget independent of the machine's speed) is given that much time so the clock never decides. */
+inline constexpr ValueRange kTracIkTimeoutMsRange{0.0, 600000.0, true, false, "ms"};
 /** Random configurations of the self-collision pair search (about 4 us each on a 2-core EPYC under load,
  *  so at most about 4 s). */
 inline constexpr ValueRange kSelfCollisionSamplesRange{0.0, 1e6, false, true, ""};

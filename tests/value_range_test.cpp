@@ -17,7 +17,7 @@ TEST(ValueRange, ChecksBothEndsAndSaysWhichWithTheValueAsWritten) {
   EXPECT_EQ(*kLengthRange.Check(-1e-9, "-1e-9"), "expected a non-negative number, got -1e-9");
   EXPECT_EQ(*kPositionRange.Check(-1e308, "-1e308"), "expected at least -100 m, got -1e308");
   EXPECT_EQ(*kMotionStepRange.Check(1e-9, "1e-9"), "expected at least 0.0001 rad, got 1e-9");
-  EXPECT_EQ(*kTracIkTimeoutMsRange.Check(9.2e18, "9223372036854775808"), "expected at most 1000 ms, got 9223372036854775808");
+  EXPECT_EQ(*kTracIkTimeoutMsRange.Check(9.2e18, "9223372036854775808"), "expected at most 600000 ms, got 9223372036854775808");
 }
 
 TEST(ValueRange, ParsesOnlyFiniteNumbersAndWholeNumbersForCounts) {
