@@ -1,6 +1,9 @@
 #include "app/interrupt.h"
 
 #include <csignal>
+#include <initializer_list>
+
+#include <pthread.h>
 
 namespace srsplan::app {
 
@@ -57,5 +60,14 @@ const char* InterruptSignalName() {
 void ThrowIfInterrupted() {
   if (InterruptRequested()) throw Interrupted{};
 }
+
+HeldInterrupts::HeldInterrupts() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&set, s);
+  pthread_sigmask(SIG_BLOCK, &set, &old_);
+}
+
+HeldInterrupts::~HeldInterrupts() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
 
 }  // namespace srsplan::app

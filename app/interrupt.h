@@ -2,6 +2,8 @@
 
 #include <atomic>
 
+#include <signal.h>
+
 namespace srsplan::app {
 
 /**
@@ -34,5 +36,19 @@ struct Interrupted {};
 
 /** Throws Interrupted when an interrupt arrived. */
 void ThrowIfInterrupted();
+
+/** Holds back SIGINT, SIGTERM, SIGHUP and SIGQUIT for its lifetime (a pending one is delivered when it
+ *  ends): wraps the commit of a results folder (StagedDirectory::Commit), so that a second signal, which
+ *  ends the program at once, cannot arrive between its renames. */
+class HeldInterrupts {
+ public:
+  HeldInterrupts();
+  ~HeldInterrupts();
+  HeldInterrupts(const HeldInterrupts&) = delete;
+  HeldInterrupts& operator=(const HeldInterrupts&) = delete;
+
+ private:
+  sigset_t old_;
+};
 
 }  // namespace srsplan::app

@@ -1,8 +1,12 @@
 #include "app/run_inputs.h"
 
 #include "ik/package_path.h"
+#include "planner/simulation_spec.h"
 
 namespace srsplan::app {
+
+using scenario::Scenario;
+using scenario::ScenarioPlan;
 
 std::vector<std::string> RunInputs(const Scenario& s) {
   std::vector<std::string> inputs{s.file, s.robot.urdf};

@@ -14,9 +14,9 @@
 #include "ik/srs_solver.h"
 #include "planner/constrained/constrained_planner.h"
 #include "planner/path_runner.h"
+#include "planner/plan_step.h"
 #include "planner/run_pipeline.h"
-#include "scene/collision_world.h"
-#include "scene/robot_geometry.h"
+#include "planner/scenario/scenario_loader.h"
 #include "tests/test_support.h"
 
 namespace srsplan::planner {
@@ -72,7 +72,7 @@ TEST(CancelHooks, ThePipelineStopsAndSaysItWasCancelled) {
   spec.cancel = &cancel;
   // Set during the first solver's path: nothing partial comes back as a finished solver.
   int calls = 0;
-  const RunResults mid = RunPipeline(spec, DefaultRunSteps(), [&](const std::string& step, const std::string&, int done, int) {
+  const RunResults mid = RunPipeline(spec, StepsFor(spec), [&](const std::string& step, const std::string&, int done, int) {
     ++calls;
     if (step == "solve" && done == 3) cancel = true;
   });
@@ -80,12 +80,12 @@ TEST(CancelHooks, ThePipelineStopsAndSaysItWasCancelled) {
   EXPECT_EQ(calls, 3) << "no point after the flag";
   EXPECT_TRUE(mid.solvers.empty()) << "a partial solution has no figures and is not returned";
   // Set before the run: no step runs.
-  const RunResults before = RunPipeline(spec, DefaultRunSteps());
+  const RunResults before = RunPipeline(spec, StepsFor(spec));
   EXPECT_TRUE(before.cancelled);
   EXPECT_EQ(before.path.size(), 0);
   // Not set: the run completes (the oracle of the two above).
   cancel = false;
-  const RunResults full = RunPipeline(spec, DefaultRunSteps());
+  const RunResults full = RunPipeline(spec, StepsFor(spec));
   EXPECT_FALSE(full.cancelled);
   ASSERT_EQ(full.solvers.size(), 2u);
   EXPECT_EQ(full.solvers[1].solution.points.size(), static_cast<std::size_t>(full.path.size()));
@@ -94,15 +94,12 @@ TEST(CancelHooks, ThePipelineStopsAndSaysItWasCancelled) {
 // The planner's termination condition reads the flag: a set flag ends the search at its first check, so
 // it does no more work than a plan capped at one iteration (and far less than a solved plan).
 TEST(CancelHooks, TheConstrainedPlannerStopsAtItsFirstCheck) {
-  const bench::PlanCase c = bench::WallCase(Iiwa());
-  const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
-  const CollisionWorld world(Iiwa(), geometry, c.obstacles);
-  const ConstrainedPlanner planner(Iiwa(), &world);
-  PlanRequest r;
-  r.constraint = c.constraint;
-  r.start = c.start;
-  r.goal = c.goal;
-  r.seed = 1;
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(SRSPLAN_SOURCE_DIR "/scenarios/plan_wall.yaml");
+  const RunSpec& spec = plan.runs.front().spec;
+  RunResults scene;
+  MakeSceneStep()->Run(spec, &scene, {});
+  const ConstrainedPlanner planner(*spec.model, scene.world.get());
+  PlanRequest r = PlanRequestFor(spec, Projection::kSrs);
   r.time_limit_s = 600.0;  // a generous end only
   PlanRequest one = r;
   one.max_iterations = 1;
@@ -141,19 +138,27 @@ TEST(CancelHooks, TheIkBenchmarkStopsAndSaysItWasCancelled) {
   EXPECT_EQ(solves, 50);
 }
 
-TEST(CancelHooks, ThePlanBenchmarkStopsAtTheFirstPlan) {
-  const bench::PlanCase c = bench::WallCase(Iiwa(), false);
-  std::atomic<bool> cancel{true};
+// The plan benchmark hands the spec's flag to every plan and returns no cells once it is set; a plan run
+// of the pipeline stops the same way (no projection's outcome).
+TEST(CancelHooks, ThePlanBenchmarkAndAPlanRunStopAtTheFirstPlan) {
+  scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(SRSPLAN_SOURCE_DIR "/scenarios/plan_wall.yaml");
+  RunSpec& spec = plan.runs.front().spec;
+  std::atomic<bool> cancel{false};
+  spec.cancel = &cancel;
   bench::PlanBenchmarkOptions o;
   o.runs = 3;
   o.projections = {Projection::kSrs};
   o.planners = {"RRTConnect"};
-  o.cancel = &cancel;
-  EXPECT_TRUE(bench::RunPlanBenchmark(Iiwa(), nullptr, c, o, nullptr).empty());
+  cancel = true;
+  EXPECT_TRUE(bench::RunPlanBenchmark(spec, o, nullptr).empty());
+  const RunResults before = RunPipeline(spec, StepsFor(spec));
+  EXPECT_TRUE(before.cancelled);
+  EXPECT_TRUE(before.solvers.empty());
   cancel = false;
-  const auto cells = bench::RunPlanBenchmark(Iiwa(), nullptr, c, o, nullptr);
+  const auto cells = bench::RunPlanBenchmark(spec, o, nullptr);
   ASSERT_EQ(cells.size(), 1u);
   EXPECT_EQ(cells[0].runs, 3);
+  EXPECT_EQ(static_cast<int>(cells[0].times_s.size()), 3);
 }
 
 }  // namespace

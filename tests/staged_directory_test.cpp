@@ -1,7 +1,7 @@
-// Unit tests of app/staged_directory: results appear whole or not at all, and --force replaces only a
+// Unit tests of planner/scenario/staged_directory: results appear whole or not at all, and --force replaces only a
 // folder srsplan wrote (its marker) that holds none of the run's inputs. Oracles: the file tree itself,
 // snapshotted byte for byte (names, contents, modes) before and after.
-#include "app/staged_directory.h"
+#include "planner/scenario/staged_directory.h"
 
 #include <atomic>
 #include <stdexcept>
@@ -12,10 +12,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/results_marker.h"
+#include "planner/scenario/results_marker.h"
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -261,4 +261,4 @@ TEST(StagedDirectory, ACommitNeverLeavesTheTargetMissing) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -6,7 +6,7 @@
 # not by time; a crash, a leak or a broken property fails the test (libFuzzer's wall-clock timeout is off;
 # an input over 30 s of CPU time fails as a hang, fuzz_support.h).
 set(SRSPLAN_FUZZ_RUNS 2000 CACHE STRING "Inputs each fuzz target runs in its CTest test (SRSPLAN_FUZZ=ON)")
-set(srsplan_fuzz_libs_scenario srsplan_app_core)
+set(srsplan_fuzz_libs_scenario srsplan::scenario)
 set(srsplan_fuzz_libs_urdf srsplan::ik)
 set(srsplan_fuzz_libs_ik srsplan::ik)
 set(srsplan_fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,7 @@
 
 #include <unistd.h>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {
@@ -42,16 +42,16 @@ struct Sandbox {
   }
 };
 
-std::string Key(const srsplan::app::RobotArgs& a) {
+std::string Key(const srsplan::scenario::RobotArgs& a) {
   return a.urdf + "\n" + a.base_link + "\n" + a.tip_link + "\n" + a.package_path + "\n" + std::to_string(a.srs_tolerance_mm);
 }
 
-srsplan::RobotModel CachedRobot(const srsplan::app::RobotArgs& args) {
+srsplan::RobotModel CachedRobot(const srsplan::scenario::RobotArgs& args) {
   static std::map<std::string, srsplan::RobotModel> cache;
   const std::string key = Key(args);
   auto it = cache.find(key);
   if (it == cache.end()) {
-    srsplan::RobotModel model = srsplan::app::LoadRobot(args, srsplan::app::RobotArgsContext::kScenarioFile);
+    srsplan::RobotModel model = srsplan::scenario::LoadRobot(args, srsplan::scenario::RobotArgsContext::kScenarioFile);
     if (cache.size() > 64) cache.clear();  // bounded: fuzzed file names are many
     it = cache.emplace(key, std::move(model)).first;
   }
@@ -68,17 +68,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(sandbox.file, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  srsplan::app::LoadOptions options;
+  srsplan::scenario::LoadOptions options;
   options.load_robot = CachedRobot;
   try {
-    const srsplan::app::ScenarioPlan plan = srsplan::app::LoadScenarioPlan(sandbox.file, options);
+    const srsplan::scenario::ScenarioPlan plan = srsplan::scenario::LoadScenarioPlan(sandbox.file, options);
     Check(!plan.runs.empty(), "a loaded scenario has a run");
     for (const auto& s : plan.runs) {
       Check(s.model != nullptr && s.spec.model == s.model.get(), "every run has its robot");
       Check(s.spec.initial_joints.size() == s.model->num_joints(), "initial joints for every joint");
-      Check(s.plan.has_value() || !s.spec.solvers.empty(), "a path run has a solver");
+      Check(s.spec.plan.has_value() || !s.spec.solvers.empty(), "a path run has a solver");
     }
-  } catch (const srsplan::app::ScenarioError& e) {
+  } catch (const srsplan::scenario::ScenarioError& e) {
     // The message starts with the file to blame: this one, or a file it names (a scene file, a sweep's run,
     // a URDF), followed by ": " or a line number.
     const std::string what = e.what();
