@@ -291,9 +291,9 @@ TEST(RobotModel, JointsThatDoNotFormATreeAreNamed) {
   };
   const std::vector<Case> cases{
       {R"(<child link="iiwa_link_2"/>)", R"(<child link="iiwa_link_1"/>)",
-       "link 'iiwa_link_1' is the child of two joints, 'iiwa_joint_1' and 'iiwa_joint_2' (the links of a URDF form a tree)"},
+       "joint 'iiwa_joint_2' connects link 'iiwa_link_1' to itself"},
       {R"(<child link="iiwa_link_4"/>)", R"(<child link="iiwa_link_2"/>)",
-       "link 'iiwa_link_2' is the child of two joints, 'iiwa_joint_2' and 'iiwa_joint_4'"},
+       "link 'iiwa_link_2' is the child of two joints, 'iiwa_joint_2' and 'iiwa_joint_4' (the links of a URDF form a tree)"},
       {R"(<parent link="iiwa_link_2"/>)", R"(<parent link="iiwa_link_3"/>)", "joint 'iiwa_joint_3' connects link 'iiwa_link_3' to itself"},
       {R"(<parent link="iiwa_link_0"/>)", R"(<parent link="iiwa_link_4"/>)",
        "the joints form a loop through link 'iiwa_link_"},

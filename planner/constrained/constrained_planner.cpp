@@ -24,8 +24,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "planner/cancel.h"
-
 namespace srsplan::planner {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -403,13 +401,14 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   if (request.cancel) {
     const std::atomic<bool>* cancel = request.cancel;
     ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([cancel] {
-                                              return CancelRequested(cancel);
+                                              return cancel->load(std::memory_order_relaxed);
                                             }));
   }
   const ob::PlannerStatus status = ss.solve(ptc);
   const auto t_plan = Clock::now();
   out.timings.planning_s = Seconds(t_setup, t_plan);
-  if (CancelRequested(request.cancel)) {
+  // planner/cancel.h's CancelRequested, which this layer below planner/ cannot include.
+  if (request.cancel != nullptr && request.cancel->load(std::memory_order_relaxed)) {
     out.status = PlanStatus::kCancelled;
     out.message = "cancelled";
     out.timings.total_s = Seconds(t_begin, Clock::now());

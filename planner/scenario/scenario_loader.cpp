@@ -136,6 +136,7 @@ const Section<RunBuild>& TopSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, RunBuild* b) {
          if (b->s->spec.scene) c.doc.Fail(f, "expected scene or scene_file, not both");
          const std::string file = c.doc.Resolve(internal::Text(c.doc, n, f));
+         b->s->scene_file = file;  // an input of the run: a results folder holding it is never replaced
          const Doc scene_doc(file);
          Ctx scene_ctx{scene_doc, c.model, c.srs, c.srs_error};
          b->s->spec.scene = ReadScene(scene_ctx, internal::ReadYaml(file), "", b->collision);
