@@ -85,8 +85,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Check(model.WithinLimits(result.q), who + ": solved inside the joint limits");
     const srsplan::testing::PoseGap gap = srsplan::testing::IiwaPoseGap(result.q, X);
     // The DH model and the URDF agree to rounding (about 1e-15 m); 1e-9 allows for it.
-    Check(std::abs(gap.position_m - result.position_error_m) <= 1e-9 &&
-              std::abs(gap.rotation_rad - result.rotation_error_rad) <= 1e-9,
+    // Equal values also when both are infinite: a target 1e215 m away has an error whose norm overflows
+    // (found by a campaign: KDL with eps = 1e300 calls any target solved, and both FKs say inf m).
+    const auto same = [](double a, double b) { return a == b || std::abs(a - b) <= 1e-9; };
+    Check(same(gap.position_m, result.position_error_m) && same(gap.rotation_rad, result.rotation_error_rad),
           who + ": the errors reported are the FK's (" + Num(gap.position_m) + " m, " + Num(gap.rotation_rad) +
               " rad; the solver says " + Num(result.position_error_m) + " m, " + Num(result.rotation_error_rad) + " rad)");
     if (srsplan::FindSolver(solver.name())->family != srsplan::SolverFamily::kSrs) continue;
