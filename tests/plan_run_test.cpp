@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "planner/scenario/results_marker.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -108,7 +109,13 @@ TEST(PlanRun, AnExistingResultsFolderIsRefusedBeforePlanning) {
   EXPECT_NE(r.err.find("already exists (pass --force to replace it)"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("in collision"), std::string::npos) << r.err;
   EXPECT_EQ(ReadText(out / "keep.txt"), "mine");
-  // With --force the plan runs and its refusal names the field; the old folder stays.
+  // --force replaces only a folder srsplan wrote (its marker), and refuses this one before planning too.
+  r = RunSrsplan(tmp.path(), "run '" + file.string() + "' --out '" + out.string() + "' --force --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not a srsplan results folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("in collision"), std::string::npos) << r.err;
+  // A marked folder: the plan runs and its refusal names the field; the old folder stays.
+  testing::WriteText(out / scenario::kResultsMarkerFile, scenario::ResultsMarkerText(""));
   r = RunSrsplan(tmp.path(), "run '" + file.string() + "' --out '" + out.string() + "' --force --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(file.string() + ": task.goal_joints: in collision"), std::string::npos) << r.err;
