@@ -4,7 +4,7 @@
 include(GoogleTest)
 srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's screenshots
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp)
+add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp clearance_oracle.cpp)
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle. The physics tests drive
 # the Bullet world through its library (no Bullet type in a test). The constrained planner's (plan_bench,
 # OMPL) comes first so OMPL is linked before orocos-kdl.

@@ -13,6 +13,7 @@
 
 #include "ik/kinematics.h"
 #include "scene/primitive_distance.h"
+#include "tests/clearance_oracle.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -152,7 +153,7 @@ TEST(CollisionWorld, CapsuleLinkToPlaneByHandAndTheTurnOfTheJoint) {
     const ClearanceResult r = Query(world, Eigen::VectorXd::Constant(1, q1), CollisionModel::kCapsules);
     EXPECT_NEAR(r.links[0].distance_m, h - cap.radius_m, 1e-12);
     EXPECT_NEAR(n.dot(r.links[0].p_obstacle_B - X.translation()), 0.0, 1e-12);
-    EXPECT_NEAR(CapsuleSignedDistance(Capsule{Rz * cap.a_m, Rz * cap.b_m, cap.radius_m}, r.links[0].p_link_B), 0.0, 1e-12);
+    EXPECT_NEAR(srsplan::testing::PointSegmentDistance(r.links[0].p_link_B, Rz * cap.a_m, Rz * cap.b_m), cap.radius_m, 1e-12);
   }
 }
 
@@ -182,6 +183,119 @@ TEST(CollisionWorld, PenetrationDepthsByHandInEveryModel) {
     const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), model);
     EXPECT_NEAR(r.links[0].distance_m, -0.03, 1e-6);
     EXPECT_NEAR(BoxSd(link_box, r.links[0].p_link_B), 0.0, 1e-6);
+  }
+}
+
+// scene.margin_m: a link within the margin of an obstacle is in collision. The distances are the hand
+// computations above (the box link 0.3 from the face box; for the capsule model the link's capsule,
+// posed at q = 0 in the base frame, to a sphere by the point-segment closed form); margins 1e-6 above
+// and below each. The distance itself does not depend on the margin.
+TEST(CollisionWorld, TheMarginMakesACollisionJustAboveTheHandDistanceAndNotJustBelow) {
+  const RobotModel probe = Probe(R"(<box size="0.2 0.2 0.2"/>)");
+  const RobotGeometry geometry = RobotGeometry::FromModel(probe);
+  const Obstacle face = Box("face", {0.2, 0.4, 0.6}, {1.0, 0.0, 0.0});
+  const Obstacle ball = Sphere("ball", 0.05, {0.5, 0.0, 0.45});
+  const Capsule& cap = geometry.link(0).capsule;
+  const double ball_gap = srsplan::testing::PointSegmentDistance(ball.X_BO.translation(), cap.a_m, cap.b_m) -
+                          cap.radius_m - ball.radius_m;
+  ASSERT_GT(ball_gap, 0.01) << "the ball should be clear of the link's capsule";
+  struct Case {
+    CollisionModel model;
+    Obstacle obstacle;
+    double distance;
+  };
+  for (const Case& c : {Case{CollisionModel::kConvex, face, 0.3}, Case{CollisionModel::kMesh, face, 0.3},
+                        Case{CollisionModel::kCapsules, ball, ball_gap}}) {
+    for (const double delta : {-1e-6, 1e-6}) {
+      SCOPED_TRACE(to_string(c.model) + " margin = distance " + (delta > 0 ? "+" : "-") + " 1e-6");
+      CollisionWorldOptions options = Options(c.model);
+      options.clearance_margin_m = c.distance + delta;
+      const CollisionWorld world(probe, geometry, {c.obstacle}, options);
+      const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), c.model);
+      EXPECT_NEAR(r.min_clearance_m, c.distance, 1e-9);
+      EXPECT_EQ(r.obstacle_collision, delta > 0);
+      EXPECT_EQ(r.collision, delta > 0);
+      EXPECT_EQ(r.penetration_depth_m, 0.0) << "inside the margin is not a penetration";
+    }
+  }
+}
+
+// Three bodies: a 0.2 m cube on the base, a small cube far above on body 1 (turned by joint 1 about z)
+// and a 0.2 m cube at (0.5, 0, 0) of body 2 (joint 2 turns it about the same axis by at most 1e-9 rad).
+// Base and body 2 are not neighbours: a self pair; at the same height, their gap is horizontal. By hand, at q1 the outer cube is aligned with the direction u = (cos q1,
+// sin q1), its near face at 0.4 along u, and the base cube reaches 0.1 (|cos q1| + |sin q1|) along u
+// with its nearest corner, which lies within the face: gap(q1) = 0.4 - 0.1 (|cos q1| + |sin q1|),
+// from 0.3 (q1 = 0) down to 0.4 - 0.1 sqrt(2) (q1 = pi/4).
+RobotModel SelfProbe() {
+  const std::string xml = R"(<robot name="self_probe">
+  <link name="base"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="mid"/><origin xyz="0 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <link name="mid"><collision><origin xyz="0 0 0.6"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+  <joint name="j2" type="revolute"><parent link="mid"/><child link="outer"/><origin xyz="0 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="0" upper="1e-9" effort="1" velocity="1"/></joint>
+  <link name="outer"><collision><origin xyz="0.5 0 0"/><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+</robot>)";
+  return RobotModel::FromUrdfString(xml, "self_probe.urdf", "/tmp");
+}
+
+double SelfProbeGap(double q1) { return 0.4 - 0.1 * (std::abs(std::cos(q1)) + std::abs(std::sin(q1))); }
+
+TEST(CollisionWorld, SelfDistanceByHandAndTheMarginDecidesTheSelfCollision) {
+  const RobotModel probe = SelfProbe();
+  const RobotGeometry geometry = RobotGeometry::FromModel(probe);
+  ASSERT_EQ(geometry.num_links(), 3);
+  for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
+    for (const double q1 : {0.0, 0.3, 0.78, -2.0}) {
+      CollisionWorldOptions options = Options(model);
+      options.self_collision.samples = 0;  // every pair but neighbours checked
+      const CollisionWorld plain(probe, geometry, {}, options);
+      const Eigen::Vector2d q(q1, 0.0);
+      const ClearanceResult r = Query(plain, q, model);
+      SCOPED_TRACE(to_string(model) + " q1 = " + std::to_string(q1));
+      ASSERT_TRUE(r.self_checked);
+      EXPECT_EQ(r.self.link_a, 0);
+      EXPECT_EQ(r.self.link_b, 2);
+      EXPECT_NEAR(r.self.distance_m, SelfProbeGap(q1), 1e-9);
+      EXPECT_FALSE(r.self_collision);
+      for (const double delta : {-1e-6, 1e-6}) {
+        options.clearance_margin_m = SelfProbeGap(q1) + delta;
+        const CollisionWorld world(probe, geometry, {}, options);
+        const ClearanceResult m = Query(world, q, model);
+        EXPECT_NEAR(m.self.distance_m, SelfProbeGap(q1), 1e-9);
+        EXPECT_EQ(m.self_collision, delta > 0) << "margin " << options.clearance_margin_m;
+        EXPECT_EQ(m.collision, delta > 0) << "margin " << options.clearance_margin_m;
+      }
+    }
+  }
+}
+
+// The sampling that decides which self pairs to check counts a sample as a collision within the margin:
+// below the smallest gap no sample collides, above the largest every one does, in between the share of
+// samples is the share of joint 1's range [-3, 3] where the hand gap is within the margin (a grid of
+// 600,000 angles here; 1,000 samples: the binomial deviation is 0.016, 5 of them allowed).
+TEST(CollisionWorld, SelfPairSamplingCountsTheMarginByHand) {
+  const RobotModel probe = SelfProbe();
+  const RobotGeometry geometry = RobotGeometry::FromModel(probe);
+  const int samples = 1000;
+  struct Case {
+    double margin;
+    PairCheck expected;
+  };
+  for (const Case& c : {Case{0.25, PairCheck::kNeverColliding}, Case{0.28, PairCheck::kChecked},
+                        Case{0.31, PairCheck::kAlwaysColliding}}) {
+    SCOPED_TRACE("margin " + std::to_string(c.margin));
+    CollisionWorldOptions options = Options(CollisionModel::kConvex);
+    options.self_collision.samples = samples;
+    options.clearance_margin_m = c.margin;
+    const CollisionWorld world(probe, geometry, {}, options);
+    EXPECT_EQ(world.self_collision().at(0, 2), c.expected) << to_string(world.self_collision().at(0, 2));
+    int within = 0;
+    const int grid = 600000;
+    for (int k = 0; k < grid; ++k) within += SelfProbeGap(-3.0 + 6.0 * (k + 0.5) / grid) <= c.margin ? 1 : 0;
+    const double share = static_cast<double>(within) / grid;
+    EXPECT_NEAR(static_cast<double>(world.self_collision().collisions(0, 2)) / samples, share,
+                5 * std::sqrt(std::max(share * (1 - share), 1e-12) / samples) + 1e-12);
   }
 }
 
@@ -266,7 +380,6 @@ TEST(CollisionWorld, AHandBuiltConfigurationTouchingAnObstacleIsACollisionOfTheR
     const double radius = model == CollisionModel::kCapsules ? geometry.link(4).capsule.radius_m : 0.065;
     EXPECT_NEAR(r.penetration_depth_m, radius - 0.063, model == CollisionModel::kCapsules ? 1e-12 : 2e-4);
     for (int k : {3, 5}) EXPECT_GT(r.links[static_cast<std::size_t>(k)].distance_m, 0.0) << geometry.link(k).name;
-    // Turning joint 1 by pi carries the arm's axis-symmetric shell away from... nothing: still touching.
     const ClearanceResult turned = Query(world, (Eigen::VectorXd(7) << 0, 0.5, 0, 0, 0, 0, 0).finished(), model);
     EXPECT_FALSE(turned.obstacle_collision) << "bending joint 2 swings link 4 away from the block";
   }
@@ -285,16 +398,35 @@ TEST(CollisionWorld, SelfCollisionSkipsAdjacentLinksAndChecksAPairThatCanCollide
   EXPECT_LT(m.collisions(0, 6), 2000);
   // Links 1 and 3 are both on the shoulder-elbow segment, never near each other.
   EXPECT_EQ(m.at(1, 3), PairCheck::kNeverColliding);
-  // The folded configuration: joint 2 at +120 deg, joint 4 at +120 deg brings the wrist down to the base.
+  // The folded configuration: joint 2 at +120 deg tips the upper arm 30 deg below the horizontal, joint 4
+  // at -120 deg folds the forearm back under it, which brings the wrist down to the base.
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
-  q << 0, 2.0943, 0, 2.0943, 0, 2.0943, 0;
+  q << 0, 2.0943, 0, -2.0943, 0, 2.0943, 0;
   ClearanceResult r = Query(world, q, CollisionModel::kCapsules);
   ASSERT_TRUE(r.self_checked);
-  // The hand check: capsule-capsule distance of every checked pair, minimum.
-  auto ws = world.MakeWorkspace();
-  EXPECT_EQ(r.self.distance_m <= 0.0, r.self_collision);
+  // The check by the test's own geometry: the fitted capsules posed by JointFrames, the segment-segment
+  // distance of every checked pair (tests/clearance_oracle.h), minimum; the witness points lie on the
+  // two capsules' surfaces at that distance.
+  const double folded = srsplan::testing::CapsuleSelfDistance(Iiwa(), geometry, m, q);
+  EXPECT_LT(folded, 0.0) << "the folded arm's wrist should reach into its base";
+  EXPECT_NEAR(r.self.distance_m, folded, 1e-9);
+  EXPECT_TRUE(r.self_collision);
   EXPECT_TRUE(world.self_collision().IsChecked(r.self.link_a, r.self.link_b));
   EXPECT_FALSE(r.obstacle_collision);
+  // And over random configurations (clear of themselves: the sampled pairs rarely meet).
+  const std::uint64_t seed = 43;
+  std::mt19937_64 rng(seed);
+  for (int s = 0; s < 40; ++s) {
+    const Eigen::VectorXd qs = RandomJoints(Iiwa(), rng);
+    SCOPED_TRACE(Reproducer("self", seed, s, qs));
+    const ClearanceResult rs = Query(world, qs, CollisionModel::kCapsules);
+    const double expected = srsplan::testing::CapsuleSelfDistance(Iiwa(), geometry, m, qs);
+    EXPECT_NEAR(rs.self.distance_m, expected, 1e-9);
+    EXPECT_EQ(rs.self_collision, expected <= 0.0);
+    if (expected > 0.0) {
+      EXPECT_NEAR((rs.self.p_a_B - rs.self.p_b_B).norm(), expected, 1e-9);
+    }
+  }
 }
 
 TEST(CollisionWorld, SelfCollisionPairsCanBeSkippedOrForcedByName) {

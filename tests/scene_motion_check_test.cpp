@@ -102,6 +102,64 @@ TEST_F(MotionCheck, ConservativeAdvancementCatchesWhatACoarseResolutionSkips) {
   EXPECT_LT(rc.checks, 50);
 }
 
+// scene.margin_m along a motion. A one-joint probe turns a 0.2 m cube centred 0.5 m out on x about z;
+// a ball of radius 0.05 sits at (0.8, 0, 0). By hand: the cube's section at the ball's height reaches
+// sqrt(0.6^2 + 0.1^2) from the axis with its corners, so over a swing from -0.6 to 0.6 rad the closest
+// approach is 0.8 - sqrt(0.37) - 0.05, when a corner points at the ball (q = -atan(1/6) first). With a
+// margin 1 mm above it the motion collides near that angle, 1 mm below it is free, in both modes.
+TEST(MotionCheckMargin, AMarginJustAboveTheClosestApproachCollidesAndJustBelowIsFree) {
+  const RobotModel probe = RobotModel::FromUrdfString(R"(<robot name="probe">
+  <link name="base"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <link name="arm"><collision><origin xyz="0.5 0 0"/><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+</robot>)", "probe.urdf", "/tmp");
+  const RobotGeometry geometry = RobotGeometry::FromModel(probe);
+  Obstacle ball;
+  ball.name = "ball";
+  ball.shape = ObstacleShape::kSphere;
+  ball.radius_m = 0.05;
+  ball.X_BO.translation() = Eigen::Vector3d(0.8, 0.0, 0.0);
+  const double closest = 0.8 - std::sqrt(0.37) - 0.05;
+  const double corner_q = -std::atan(1.0 / 6.0);
+  const Eigen::VectorXd a = Eigen::VectorXd::Constant(1, -0.6), b = Eigen::VectorXd::Constant(1, 0.6);
+  for (const double delta : {-1e-3, 1e-3}) {
+    CollisionWorldOptions options;
+    options.model = CollisionModel::kConvex;
+    options.clearance_margin_m = closest + delta;
+    const CollisionWorld world(probe, geometry, {ball}, options);
+    auto ws = world.MakeWorkspace();
+    ClearanceResult end;
+    world.Evaluate(a, *ws, &end);
+    ASSERT_FALSE(end.collision) << "the swing starts clear of the margin";
+    for (MotionCheckMode mode : {MotionCheckMode::kResolution, MotionCheckMode::kConservative}) {
+      SCOPED_TRACE(std::string(mode == MotionCheckMode::kResolution ? "resolution" : "conservative") +
+                   (delta > 0 ? ", margin 1 mm above" : ", margin 1 mm below"));
+      MotionCheckOptions motion;
+      motion.mode = mode;
+      MotionCheckResult r;
+      CheckMotion(world, a, b, motion, *ws, &r);
+      if (delta < 0) {
+        EXPECT_EQ(r.status, MotionStatus::kFree);
+        if (mode == MotionCheckMode::kResolution) {
+          // Checked every 0.01 rad: the gap grows by at most 1.3 (0.005)^2 m off the corner's angle.
+          EXPECT_NEAR(r.min_clearance_m, closest, 5e-5);
+        }
+        EXPECT_GE(r.min_clearance_m, closest - 1e-9);
+        continue;
+      }
+      ASSERT_EQ(r.status, MotionStatus::kCollision);
+      // Within the margin only around the corner's angle (the gap there grows by 1.27 dq^2: 1 mm at
+      // 0.028 rad), and the first check inside it is at most one 0.01 rad step late.
+      EXPECT_GT(r.q[0], corner_q - 0.029);
+      EXPECT_LT(r.q[0], corner_q + 0.01);
+      EXPECT_LE(r.at.min_clearance_m, closest + delta);
+      EXPECT_GE(r.at.min_clearance_m, closest - 1e-9);
+      EXPECT_FALSE(r.at.obstacle_collision && r.at.penetration_depth_m > 0.0) << "inside the margin, not touching";
+    }
+  }
+}
+
 TEST_F(MotionCheck, BadInputIsReported) {
   MotionCheckResult r;
   CheckMotion(world_, Eigen::VectorXd::Zero(6), Swing(0.5), {}, *ws_, &r);
