@@ -1,8 +1,14 @@
-// `srsplan run` on the plan scenarios (the real CLI): each is solved by the srs projection and every
-// interpolated state of its trajectory CSV is re-checked here by the DH model; bad plan scenarios are
-// refused with the file and the field named.
+// `srsplan run` on the plan scenarios (the real CLI): each is solved by the srs projection, and the
+// trajectory CSV it writes is re-checked here: every state by the DH model (the constraint) and the
+// limits, and every state and the straight joint motion between neighbours, at the scenario's motion
+// step, against the scene: by the test's own capsule distances (tests/clearance_oracle.h) and by the
+// scene library's collision world (obstacles and self-collision), beyond the scene's margin. Bad plan
+// scenarios are refused with the file and the field named.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -10,7 +16,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "test_support.h"
+#include "app/scenario_loader.h"
+#include "scene/collision_world.h"
+#include "scene/motion_check.h"
+#include "scene/robot_geometry.h"
+#include "tests/clearance_oracle.h"
+#include "tests/test_support.h"
 
 namespace srsplan {
 namespace {
@@ -24,24 +35,67 @@ using testing::WriteText;
 
 std::string Scenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
 
-// Rows of trajectory_<p>.csv as joint vectors.
-std::vector<Eigen::VectorXd> Trajectory(const std::filesystem::path& file) {
-  std::istringstream in(ReadText(file));
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<Eigen::VectorXd> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::getline(ss, cell, ',');  // index
-    Eigen::VectorXd q(7);
-    for (int i = 0; i < 7; ++i) {
-      std::getline(ss, cell, ',');
-      q[i] = std::stod(cell);
+/** What the re-check of a written path found. */
+struct SceneCheck {
+  int configurations{0};                             ///< states and motion steps checked
+  double min_clearance_m{std::numeric_limits<double>::infinity()};  ///< the oracle's, over all of them
+};
+
+// The scene of `scenario` (with the same --set overrides as the run), loaded from the file by the
+// scenario loader; `path` (the CSV's states) checked at every state and, between neighbours, at steps
+// of at most the scenario's motion_step_rad on every joint: the oracle's capsule clearance to every
+// obstacle and between the checked self pairs above the margin `margin_m` (the one the overrides set),
+// and the scene library's CheckMotion (resolution mode, the same step) free.
+SceneCheck ExpectCollisionFree(const std::string& scenario, const std::vector<std::string>& set,
+                               const std::vector<Eigen::VectorXd>& path, double margin_m) {
+  SceneCheck out;
+  app::LoadOptions load;
+  load.set = set;
+  const app::ScenarioPlan plan = app::LoadScenarioPlan(scenario, load);
+  const app::Scenario& s = plan.runs.front();
+  EXPECT_TRUE(s.spec.scene.has_value()) << scenario << ": the plan scenarios have obstacles";
+  if (!s.spec.scene) return out;
+  const planner::SceneSpec& scene = *s.spec.scene;
+  // The oracle knows capsules only; the plan scenarios use them (a finer model would make it pessimistic).
+  EXPECT_EQ(scene.world.model, CollisionModel::kCapsules);
+  // The margin the test asked for (not only the one the loader read: a dropped margin is a failure too).
+  EXPECT_EQ(scene.world.clearance_margin_m, margin_m);
+  const double margin = std::max(margin_m, scene.world.clearance_margin_m), step = scene.check.motion.max_step_rad;
+  const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
+  const CollisionWorld world(*s.model, geometry, scene.obstacles, scene.world);
+  auto ws = world.MakeWorkspace();
+  auto check = [&](const Eigen::VectorXd& q, const std::string& where) {
+    ++out.configurations;
+    const testing::OracleClearance c =
+        testing::CapsuleClearance(*s.model, geometry, scene.obstacles, scene.world.ignored_pairs, q);
+    out.min_clearance_m = std::min(out.min_clearance_m, c.min_clearance_m);
+    EXPECT_GT(c.min_clearance_m, margin) << where << ": " << c.link << " to " << c.obstacle;
+    if (scene.world.self_collision.enabled) {
+      EXPECT_GT(testing::CapsuleSelfDistance(*s.model, geometry, world.self_collision(), q), margin)
+          << where << ": self-collision";
     }
-    rows.push_back(q);
+    return c.min_clearance_m > margin;
+  };
+  MotionCheckOptions motion;
+  motion.mode = MotionCheckMode::kResolution;
+  motion.max_step_rad = step;
+  MotionCheckResult r;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (!check(path[i], "state " + std::to_string(i))) return out;
+    if (i == 0) continue;
+    const Eigen::VectorXd dq = path[i] - path[i - 1];
+    const int steps = static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / step));
+    for (int k = 1; k < steps; ++k) {
+      if (!check(path[i - 1] + dq * (static_cast<double>(k) / steps),
+                 "motion " + std::to_string(i - 1) + " -> " + std::to_string(i) + " at " + std::to_string(k) + "/" +
+                     std::to_string(steps))) {
+        return out;
+      }
+    }
+    CheckMotion(world, path[i - 1], path[i], motion, *ws, &r);
+    EXPECT_EQ(r.status, MotionStatus::kFree) << "motion " << i - 1 << " -> " << i << " (scene library)";
   }
-  return rows;
+  return out;
 }
 
 struct Expectation {
@@ -49,25 +103,37 @@ struct Expectation {
   double tool_offset_m;
   std::optional<double> plane_z;        // the tool point's height held
   std::optional<Eigen::Vector2d> line;  // the tool point's (x, y) held
+  std::vector<std::string> set{};       // --set overrides besides task.projections=[srs]
+  double margin_m{0.0};                 // the scene margin they set
 };
 
-TEST(PlanScenarios, EachIsSolvedAndEveryInterpolatedStateHoldsTheConstraint) {
+TEST(PlanScenarios, EachIsSolvedAndItsWrittenPathHoldsTheConstraintAndClearsTheScene) {
   const std::vector<Expectation> cases = {
       {"plan_carry_upright", 0.1, std::nullopt, std::nullopt},
       {"plan_wipe_plane", 0.05, 0.2, std::nullopt},
       {"plan_insert_line", 0.05, std::nullopt, Eigen::Vector2d(0.55, 0.2)},
+      // Without a margin the wiping path passes the box at 22 mm (measured); a 30 mm margin keeps it off.
+      {"plan_wipe_plane", 0.05, 0.2, std::nullopt, {"scene.margin_m=0.03"}, 0.03},
   };
   for (const auto& c : cases) {
-    SCOPED_TRACE(c.scenario);
+    std::vector<std::string> set = c.set;
+    set.insert(set.begin(), "task.projections=[srs]");
+    std::string args;
+    for (const std::string& s : set) args += " --set '" + s + "'";
+    SCOPED_TRACE(c.scenario + args);
     ScopedTempDir dir;
-    const auto run = RunSrsplan(dir.path(), "run '" + Scenario(c.scenario) + "' --out '" + (dir / "out").string() +
-                                                "' --set task.projections=[srs] --quiet");
+    const auto run = RunSrsplan(dir.path(), "run '" + Scenario(c.scenario) + "' --out '" + (dir / "out").string() + "'" +
+                                                args + " --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
-    ASSERT_TRUE(metrics["projections"]["srs"]["solved"].get<bool>()) << metrics.dump(2);
-    EXPECT_LE(metrics["projections"]["srs"]["max_violation"].get<double>(), 1e-6);
-    const auto path = Trajectory(dir / "out/trajectory_srs.csv");
+    const auto& srs = testing::PlanProjectionMetrics(metrics, "srs");
+    ASSERT_TRUE(srs.at("solved").get<bool>()) << metrics.dump(2);
+    EXPECT_LE(srs.at("max_violation").get<double>(), 1e-6);
+    const auto path = testing::TrajectoryJoints(dir / "out/trajectory_srs.csv", 7);
     ASSERT_GE(path.size(), 2u);
+    const SceneCheck scene = ExpectCollisionFree(Scenario(c.scenario), set, path, c.margin_m);
+    std::printf("%s%s: %d configurations re-checked, min clearance %.4f m\n", c.scenario, args.c_str(),
+                scene.configurations, scene.min_clearance_m);
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Eigen::Isometry3d X = IiwaDhForwardKinematics(path[i]) * Eigen::Translation3d(0, 0, c.tool_offset_m);
       // Pointing down: the tool's z along -z of the base (all three scenarios hold it).

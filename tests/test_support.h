@@ -12,12 +12,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
@@ -114,6 +116,26 @@ inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& ar
   return run;
 }
 
+// The CLI's output files, read through these helpers only (so a change of columns or keys is made here).
+
+/** A CSV file with a header line: cells as text, looked up by column name. */
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /** Index of column `name`; fails the test and returns -1 when there is none. */
+  int Column(const std::string& name) const;
+  /** Column `name` of every row as numbers. */
+  std::vector<double> Numbers(const std::string& name) const;
+};
+CsvTable ReadCsv(const std::filesystem::path& file);
+
+/** The joint vectors of a trajectory_<label>.csv (`run`: columns q1..qN; a plan: q1_rad..qN_rad), one per
+ *  row, in the file's order. */
+std::vector<Eigen::VectorXd> TrajectoryJoints(const std::filesystem::path& csv, int num_joints);
+
+/** metrics.json of a plan run: the figures of projection `label` (keys `solved`, `max_violation`, ...). */
+const nlohmann::json& PlanProjectionMetrics(const nlohmann::json& metrics, const std::string& label);
+
 /** Options that find the bundled iiwa meshes from a URDF written anywhere. */
 // One triangle (0,0,0), (x_mm,0,0), (0,y_mm,0) in COLLADA 1.4.1, written in millimetres (unit tag 0.001)
 // with Z up.
@@ -159,12 +181,14 @@ inline Eigen::VectorXd RandomJoints(const RobotModel& model, std::mt19937_64& rn
 }
 
 /** The real LBR iiwa's standard DH parameters (a_i = 0), written out here so the tests do not share
- *  code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i); URDF joint convention (joint 4 included). */
-inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
+ *  code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i); URDF joint convention (joint 4 included).
+ *  The product A_1 ... A_frames: the tool flange for 7; for 3 its origin is the elbow point (the
+ *  origin of joint 4's frame, where the upper and lower arm meet). */
+inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q, int frames = 7) {
   const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
   const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const double ct = std::cos(q[i]), st = std::sin(q[i]);
     const double ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
     Eigen::Matrix4d A;
