@@ -1,11 +1,14 @@
 // report.html in a real browser: Debian's chromium, headless, loads a small run's report. The page
 // says through <body> attributes (--dump-dom) that it parsed its data and built the expected number of
 // meshes and frames without a JavaScript error, and that its own FK of the exported joint frames puts
-// the elbow where the run's FK did; screenshots at fixed frames (kept in the build folder, see
+// the elbow where the run's FK did; what it draws (read back from its meshes with `#probe=`) puts every
+// solver's tool frame and elbow where the test's own DH model puts the trajectory CSV's joints;
+// screenshots at fixed frames (kept in the build folder, see
 // kShotDir) show the robot, with red links where the run's clearance file says the arm is in the wall
 // and none where it is clear. Counts and frames come from the URDF and the CSV files, read here.
 // Not skipped: without chromium the test fails and says how to install it.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -229,6 +232,61 @@ TEST_F(ReportInBrowser, PageIsReadyWithTheExpectedMeshesAndFrames) {
   EXPECT_LT(std::stod(body.at("data-fk-error-m")), 1e-5);
 }
 
+// What the page draws, read back from its meshes (`#probe=`), against the trajectory CSVs' joints put
+// through the test's own DH model: at five frames, for every replayed solver, the tool frame (position
+// and orientation) and the elbow point. The page poses float32 joints: 1e-5 m and 1e-5 rad allowed.
+TEST_F(ReportInBrowser, EverySolversDrawnToolFrameAndElbowMatchAnIndependentFkOfTheCsvJoints) {
+  const std::vector<int> frames = {0, 9, 20, 33, 40};
+  std::string list;
+  for (int f : frames) list += (list.empty() ? "" : ",") + std::to_string(f);
+  const Browser b = RunChromium(dir_->path(), "--dump-dom", Url(Results() / "report.html", "#frame=5&probe=" + list));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const auto body = BodyAttributes(b.out);
+  ASSERT_EQ(body.at("data-srsplan-status"), "ready");
+  EXPECT_EQ(body.at("data-frame"), "5") << "probing leaves the shown frame alone";
+  ASSERT_EQ(body.count("data-fk-probe"), 1u);
+  std::map<std::pair<std::string, int>, std::vector<double>> drawn;
+  std::stringstream entries(body.at("data-fk-probe"));
+  for (std::string entry; std::getline(entries, entry, ';');) {
+    std::stringstream es(entry);
+    std::string label;
+    int frame = -1;
+    es >> label >> frame;
+    std::vector<double> v(10);
+    for (double& x : v) es >> x;
+    ASSERT_FALSE(es.fail()) << "probe entry '" << entry << "'";
+    drawn[{label, frame}] = v;
+  }
+  const std::vector<std::string> solvers = {"srs", "srs_auto"};
+  EXPECT_EQ(drawn.size(), solvers.size() * frames.size());
+  for (const std::string& label : solvers) {
+    const std::vector<Eigen::VectorXd> q =
+        srsplan::testing::TrajectoryJoints(Results() / ("trajectory_" + label + ".csv"), 7);
+    ASSERT_EQ(q.size(), 41u);
+    for (int f : frames) {
+      SCOPED_TRACE(label + " frame " + std::to_string(f));
+      ASSERT_EQ(drawn.count({label, f}), 1u);
+      const std::vector<double>& v = drawn.at({label, f});
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+      X.linear() = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
+      const auto gap = srsplan::testing::PoseGapOracle(X, srsplan::testing::IiwaDhForwardKinematics(q[f]));
+      EXPECT_LT(gap.position_m, 1e-5);
+      EXPECT_LT(gap.rotation_rad, 1e-5);
+      const Eigen::Vector3d elbow = srsplan::testing::IiwaDhForwardKinematics(q[f], 3).translation();
+      EXPECT_LT((Eigen::Vector3d(v[7], v[8], v[9]) - elbow).norm(), 1e-5);
+    }
+  }
+  // The two solvers' arms differ (q0: auto turns the elbow away), so each is checked on its own pose.
+  double largest_elbow_gap = 0.0;
+  for (int f : frames) {
+    if (!drawn.count({"srs", f}) || !drawn.count({"srs_auto", f})) continue;
+    const auto &a = drawn.at({"srs", f}), &c = drawn.at({"srs_auto", f});
+    largest_elbow_gap = std::max(largest_elbow_gap, std::hypot(a[7] - c[7], a[8] - c[8], a[9] - c[9]));
+  }
+  EXPECT_GT(largest_elbow_gap, 0.05);
+}
+
 // At the frame where the run's clearance file has srs deepest in the wall, the robot is drawn and
 // links are red; where srs_auto is clear of the colouring margin everywhere, it is drawn without red.
 TEST_F(ReportInBrowser, ScreenshotsAtFixedFramesShowTheRobotAndTheClearanceColouring) {
@@ -264,6 +322,10 @@ TEST_F(ReportInBrowser, ErrorsAreReportedOnTheBody) {
   b = RunChromium(dir_->path(), "--dump-dom", Url(Results() / "report.html", "#solver=nope"));
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(BodyAttributes(b.out)["data-srsplan-status"], "error: #solver=nope: no such solver");
+
+  b = RunChromium(dir_->path(), "--dump-dom", Url(Results() / "report.html", "#probe=3,41"));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(BodyAttributes(b.out)["data-srsplan-status"], "error: #probe=3,41: bad frame 41");
 }
 
 // A short simulated screw run (scenarios/screw_sim.yaml, srs, 2 strokes of 30 points): the page draws

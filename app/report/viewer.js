@@ -4,7 +4,7 @@
 // exported chain: T_i = T_{i-1} * X_PJ_i * Rot(axis_i, q_i), visual pose = T_body * X_BS.
 // Reports through attributes of the body element: data-srsplan-status = ready (with data-meshes,
 // data-frames, data-solvers, data-obstacles, data-sim-parts, data-frame,
-// data-sim-depth-m: the bolt depth drawn) or "error: " and the message.
+// data-sim-depth-m: the bolt depth drawn; data-fk-probe with `#probe=`) or "error: " and the message.
 (function () {
   'use strict';
 
@@ -428,6 +428,37 @@
     window.addEventListener('resize', resize);
     resize();
 
+    // For tests, the URL's `probe=F1,F2,...`: at each of those frames every solver's drawn pose, read
+    // back from its meshes: the tool frame (the last body's mesh through the inverse of its visual
+    // offset, times X_NT) and the elbow (body 4's frame origin), on the body as data-fk-probe =
+    // "label frame x y z qx qy qz qw ex ey ez" entries joined by ';' (metres, a unit quaternion).
+    if (params.probe !== undefined) {
+      var bodyFrame = function (r, body) {
+        for (var k = 0; k < r.parts.length; ++k) {
+          if (r.parts[k].body === body) {
+            return new THREE.Matrix4().multiplyMatrices(r.parts[k].mesh.matrix,
+                                                        new THREE.Matrix4().getInverse(visualOffsets[k]));
+          }
+        }
+        throw new Error('probe: body ' + body + ' has no visual');
+      };
+      var entries = [];
+      params.probe.split(',').forEach(function (text) {
+        var f = parseInt(text, 10);
+        if (!(f >= 0 && f < frames) || String(f) !== text) throw new Error('#probe=' + params.probe + ': bad frame ' + text);
+        robots.forEach(function (r) {
+          pose(r, f);
+          var tool = bodyFrame(r, n).multiply(toolOffset);
+          var p = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3();
+          tool.decompose(p, q, s);
+          var e = new THREE.Vector3().setFromMatrixPosition(bodyFrame(r, 4));
+          entries.push([r.solver.label, f].concat([p.x, p.y, p.z, q.x, q.y, q.z, q.w, e.x, e.y, e.z].map(function (v) {
+            return v.toPrecision(12);
+          })).join(' '));
+        });
+      });
+      body.setAttribute('data-fk-probe', entries.join(';'));
+    }
     show();
     renderer.render(scene, camera);
     if (!window.srsplanFailed) {
