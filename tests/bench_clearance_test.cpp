@@ -1,7 +1,10 @@
 // CLI tests of `srsplan bench clearance`: the JSON it writes, the same numbers for the same seed, and
-// its verdicts consistent with `srsplan run` on the scenario itself (the scenario's own obstacles stay
-// in every random scene, so a solver whose run hits them is never collision-free here).
+// its verdicts consistent with the scenario itself (the scenario's own obstacles stay in every random
+// scene, so a solver whose run hits them is never collision-free here, and SRS, whose arm stays clear of
+// the pillar by the test's own capsule distances, is collision-free in every scene).
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,6 +12,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/scenario_loader.h"
+#include "scene/robot_geometry.h"
+#include "tests/clearance_oracle.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -48,8 +54,37 @@ TEST(BenchClearance, WritesTheFiguresAndRepeatsThemForTheSameSeed) {
   EXPECT_EQ(ja["solvers"][0].at("name"), "kdl");
   EXPECT_EQ(ja["solvers"][0].at("collision_free_share").get<double>(), 0.0);
   EXPECT_LT(ja["solvers"][0].at("mean_min_clearance_m").get<double>(), 0.0);
-  // SRS's path keeps clear of the pillar: its mean minimum clearance cannot exceed its clearance to it.
-  EXPECT_LE(ja["solvers"][1].at("mean_min_clearance_m").get<double>(), 0.051);
+  // SRS's path keeps clear of the pillar, and the random obstacles keep clear of its still arm: it is
+  // collision-free in every scene, with a positive mean minimum clearance that cannot exceed its
+  // clearance to the pillar alone. That clearance is the test's own: the joints of `srsplan run`'s
+  // trajectory_srs.csv (the same fixed-q0 path) against the scenario's pillar by the capsule oracle.
+  const fs::path run_out = tmp / "run";
+  r = RunSrsplan(tmp.path(), "run '" + scenario + "' --out '" + run_out.string() +
+                                 "' --set task.screw_points=40 --set task.reset_points=20 --solvers srs"
+                                 " --set outputs.plots=false --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  app::LoadOptions load;
+  load.set = {"task.screw_points=40", "task.reset_points=20"};
+  const app::ScenarioPlan plan = app::LoadScenarioPlan(scenario, load);
+  const app::Scenario& s = plan.runs.front();
+  ASSERT_TRUE(s.spec.scene.has_value());
+  const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
+  double pillar = std::numeric_limits<double>::infinity();
+  const auto path = srsplan::testing::TrajectoryJoints(run_out / "trajectory_srs.csv", 7);
+  ASSERT_EQ(path.size(), 2u * 40 + 20) << "two strokes of 40 points and one reset of 20 between them";
+  for (const Eigen::VectorXd& q : path) {
+    pillar = std::min(pillar, srsplan::testing::CapsuleClearance(*s.model, geometry, s.spec.scene->obstacles,
+                                                                  s.spec.scene->world.ignored_pairs, q)
+                                  .min_clearance_m);
+  }
+  std::printf("srs: clearance to the pillar by the oracle %.4f m\n", pillar);
+  EXPECT_GT(pillar, 0.02) << "the still SRS elbow keeps about 50 mm from the pillar";
+  const auto& srs = ja["solvers"][1];
+  EXPECT_EQ(srs.at("name"), "srs");
+  EXPECT_EQ(srs.at("collision_free_share").get<double>(), 1.0);
+  EXPECT_GT(srs.at("mean_min_clearance_m").get<double>(), 0.0);
+  EXPECT_LE(srs.at("mean_min_clearance_m").get<double>(), pillar + 1e-6);
+  EXPECT_GT(srs.at("mean_min_elbow_clearance_m").get<double>(), 0.0);
 
   // The pillar scenario's figures are its pillar's (random obstacles keep clear of the start, where SRS's
   // elbow stays): another seed is seen on the plain screw task, whose nearest obstacle is a random one.
