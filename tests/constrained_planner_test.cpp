@@ -124,10 +124,13 @@ TEST(ConstrainedPlanner, BadRequestsAreRefusedByName) {
   EXPECT_EQ(res.message, "constraint: expected at least one of axis, orientation, plane, line");
 }
 
-TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
-  // Without the wall every combination is a short query; each returned path is re-checked.
+TEST(ConstrainedPlanner, EveryProjectionAndPlannerSolvesTheFreeCase) {
+  // Without the wall every combination is a short query (measured: each solved within 200 planner
+  // iterations); each must solve it within 500, and each returned path is re-checked by the DH model:
+  // ends at the start and the goal, the tool held pointing down, the joint limits.
   const bench::PlanCase free_case = bench::WallCase(Iiwa(), false);
   const ConstrainedPlanner planner(Iiwa(), nullptr);
+  int solved = 0, refused = 0;
   for (Projection p : AllProjections()) {
     for (const std::string& name : ConstrainedPlannerNames()) {
       PlanRequest r;
@@ -137,24 +140,31 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
       r.projection = p;
       r.planner = name;
       r.seed = 3;
-      r.time_limit_s = 30.0;
+      r.max_iterations = 500;  // the verdict's budget
+      r.time_limit_s = 120.0;  // a generous end only
       const PlanResult res = planner.Plan(r);
       SCOPED_TRACE(std::string(to_string(p)) + " " + name + ": " + to_string(res.status) + " " + res.message);
       if (p == Projection::kTangentBundle && name == "BiTRRT") {
         // Refused: OMPL 1.5.2's BiTRRT never returns on this space once a geodesic fails (the wall case).
         EXPECT_EQ(res.status, PlanStatus::kInvalidInput);
         EXPECT_NE(res.message.find("BiTRRT on the tangent_bundle space"), std::string::npos);
+        ++refused;
         continue;
       }
-      EXPECT_NE(res.status, PlanStatus::kInvalidPath);
-      EXPECT_NE(res.status, PlanStatus::kInvalidInput);
-      if (!res.solved()) continue;
+      ASSERT_EQ(res.status, PlanStatus::kSolved);
+      ++solved;
+      ASSERT_GE(res.path.size(), 2u);
+      EXPECT_LT((res.path.front() - r.start).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((res.path.back() - r.goal).cwiseAbs().maxCoeff(), 1e-12);
       const double tol = p == Projection::kNewton ? OmplDefaultProjectionTolerance() : r.constraint.tolerance;
       for (const auto& q : res.path) {
         EXPECT_LT((IiwaDhForwardKinematics(q).linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1.5 * tol);
+        EXPECT_TRUE(Iiwa().WithinLimits(q));
       }
     }
   }
+  EXPECT_EQ(solved + refused, static_cast<int>(AllProjections().size() * ConstrainedPlannerNames().size()));
+  EXPECT_EQ(refused, 1);
 }
 
 }  // namespace
