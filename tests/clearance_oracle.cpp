@@ -118,4 +118,41 @@ double CapsuleSelfDistance(const RobotModel& model, const RobotGeometry& geometr
   return best;
 }
 
+PathClearance CapsuleClearanceAlongPath(const RobotModel& model, const RobotGeometry& geometry,
+                                        const std::vector<Obstacle>& obstacles,
+                                        const std::vector<LinkObstaclePair>& ignored, const SelfCollisionMatrix* self,
+                                        const std::vector<Eigen::VectorXd>& path, double max_step_rad) {
+  PathClearance out{kInf, "", "", "", kInf, "", 0};
+  auto check = [&](const Eigen::VectorXd& q, const std::string& where) {
+    ++out.configurations;
+    const OracleClearance c = CapsuleClearance(model, geometry, obstacles, ignored, q);
+    if (c.min_clearance_m < out.min_clearance_m) {
+      out.min_clearance_m = c.min_clearance_m;
+      out.where = where;
+      out.link = c.link;
+      out.obstacle = c.obstacle;
+    }
+    if (self) {
+      const double d = CapsuleSelfDistance(model, geometry, *self, q);
+      if (d < out.min_self_distance_m) {
+        out.min_self_distance_m = d;
+        out.self_where = where;
+      }
+    }
+  };
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) {
+      const Eigen::VectorXd dq = path[i] - path[i - 1];
+      const int steps = static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / max_step_rad));
+      for (int k = 1; k < steps; ++k) {
+        check(path[i - 1] + dq * (static_cast<double>(k) / steps), "motion " + std::to_string(i - 1) + " -> " +
+                                                                       std::to_string(i) + " at " + std::to_string(k) +
+                                                                       "/" + std::to_string(steps));
+      }
+    }
+    check(path[i], "state " + std::to_string(i));
+  }
+  return out;
+}
+
 }  // namespace srsplan::testing

@@ -53,4 +53,25 @@ OracleClearance CapsuleClearance(const RobotModel& model, const RobotGeometry& g
 double CapsuleSelfDistance(const RobotModel& model, const RobotGeometry& geometry, const SelfCollisionMatrix& matrix,
                            const Eigen::VectorXd& q);
 
+/** The oracle along a joint path (URDF joints, rad). */
+struct PathClearance {
+  /** CapsuleClearance's minimum and where it is ("state 12", "motion 11 -> 12 at 3/7"), link, obstacle. */
+  double min_clearance_m;
+  std::string where;
+  std::string link;
+  std::string obstacle;
+  /** CapsuleSelfDistance's minimum (+inf without a self matrix) and where it is. */
+  double min_self_distance_m;
+  std::string self_where;
+  /** Configurations checked. */
+  int configurations;
+};
+
+/** Every state of `path` and, between neighbours, the straight joint motion at steps of at most
+ *  max_step_rad on every joint, by CapsuleClearance and (when `self` is given) CapsuleSelfDistance. */
+PathClearance CapsuleClearanceAlongPath(const RobotModel& model, const RobotGeometry& geometry,
+                                        const std::vector<Obstacle>& obstacles,
+                                        const std::vector<LinkObstaclePair>& ignored, const SelfCollisionMatrix* self,
+                                        const std::vector<Eigen::VectorXd>& path, double max_step_rad);
+
 }  // namespace srsplan::testing

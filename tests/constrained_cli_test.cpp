@@ -64,34 +64,18 @@ SceneCheck ExpectCollisionFree(const std::string& scenario, const std::vector<st
   const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
   const CollisionWorld world(*s.model, geometry, scene.obstacles, scene.world);
   auto ws = world.MakeWorkspace();
-  auto check = [&](const Eigen::VectorXd& q, const std::string& where) {
-    ++out.configurations;
-    const testing::OracleClearance c =
-        testing::CapsuleClearance(*s.model, geometry, scene.obstacles, scene.world.ignored_pairs, q);
-    out.min_clearance_m = std::min(out.min_clearance_m, c.min_clearance_m);
-    EXPECT_GT(c.min_clearance_m, margin) << where << ": " << c.link << " to " << c.obstacle;
-    if (scene.world.self_collision.enabled) {
-      EXPECT_GT(testing::CapsuleSelfDistance(*s.model, geometry, world.self_collision(), q), margin)
-          << where << ": self-collision";
-    }
-    return c.min_clearance_m > margin;
-  };
+  const testing::PathClearance oracle = testing::CapsuleClearanceAlongPath(
+      *s.model, geometry, scene.obstacles, scene.world.ignored_pairs,
+      scene.world.self_collision.enabled ? &world.self_collision() : nullptr, path, step);
+  out.configurations = oracle.configurations;
+  out.min_clearance_m = oracle.min_clearance_m;
+  EXPECT_GT(oracle.min_clearance_m, margin) << oracle.where << ": " << oracle.link << " to " << oracle.obstacle;
+  EXPECT_GT(oracle.min_self_distance_m, margin) << oracle.self_where << ": self-collision";
   MotionCheckOptions motion;
   motion.mode = MotionCheckMode::kResolution;
   motion.max_step_rad = step;
   MotionCheckResult r;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    if (!check(path[i], "state " + std::to_string(i))) return out;
-    if (i == 0) continue;
-    const Eigen::VectorXd dq = path[i] - path[i - 1];
-    const int steps = static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / step));
-    for (int k = 1; k < steps; ++k) {
-      if (!check(path[i - 1] + dq * (static_cast<double>(k) / steps),
-                 "motion " + std::to_string(i - 1) + " -> " + std::to_string(i) + " at " + std::to_string(k) + "/" +
-                     std::to_string(steps))) {
-        return out;
-      }
-    }
+  for (std::size_t i = 1; i < path.size(); ++i) {
     CheckMotion(world, path[i - 1], path[i], motion, *ws, &r);
     EXPECT_EQ(r.status, MotionStatus::kFree) << "motion " << i - 1 << " -> " << i << " (scene library)";
   }

@@ -9,12 +9,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/scenario_loader.h"
 #include "ik/solver_registry.h"
+#include "scene/robot_geometry.h"
+#include "tests/clearance_oracle.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -35,6 +39,24 @@ nlohmann::json Metrics(const fs::path& dir) { return nlohmann::json::parse(ReadT
 std::size_t Lines(const fs::path& file) {
   const std::string text = ReadText(file);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The test's own clearance of solver `label`'s written path (trajectory_<label>.csv in `out`) in the
+// scene of `scenario` (loaded here by the scenario loader): the capsule oracle of clearance_oracle.h at
+// every point and, with `motions`, along the straight joint motion between points at the scenario's
+// motion step.
+srsplan::testing::PathClearance OracleClearance(const std::string& scenario, const fs::path& out,
+                                                const std::string& label, bool motions) {
+  const app::ScenarioPlan plan = app::LoadScenarioPlan(Scenario(scenario));
+  const app::Scenario& s = plan.runs.front();
+  EXPECT_TRUE(s.spec.scene.has_value());
+  EXPECT_EQ(s.spec.scene->world.model, CollisionModel::kCapsules) << "the oracle knows capsules only";
+  const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
+  const auto path = srsplan::testing::TrajectoryJoints(out / ("trajectory_" + label + ".csv"), s.model->num_joints());
+  EXPECT_GE(path.size(), 2u);
+  return srsplan::testing::CapsuleClearanceAlongPath(
+      *s.model, geometry, s.spec.scene->obstacles, s.spec.scene->world.ignored_pairs, nullptr, path,
+      motions ? s.spec.scene->check.motion.max_step_rad : std::numeric_limits<double>::infinity());
 }
 
 // Table III: SRS returns to its start after 20 cycles (both stopping rules of h), KDL and TRAC-IK drift.
@@ -250,12 +272,21 @@ TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
   EXPECT_TRUE(srs.at("first_collision").is_null());
   EXPECT_GT(srs.at("min_clearance_m").get<double>(), 0.02);
   EXPECT_GT(srs.at("mesh_min_clearance_m").get<double>(), 0.02);
+  // The claims by the test's own distances, not only by the run's figures: SRS's written path (points
+  // and the motion between them) clears the pillar by 20 mm; the swinging elbows enter it.
+  const auto srs_oracle = OracleClearance("screw_near_pillar.yaml", out, "srs", true);
+  EXPECT_GT(srs_oracle.min_clearance_m, 0.02) << srs_oracle.where << ": " << srs_oracle.link;
+  EXPECT_NEAR(srs.at("min_clearance_m").get<double>(),
+              OracleClearance("screw_near_pillar.yaml", out, "srs", false).min_clearance_m, 1e-9);
   for (const char* label : {"kdl", "tracik_distance"}) {
     SCOPED_TRACE(label);
     const auto& s = m.at("solvers").at(label);
     EXPECT_GT(s.at("collision_points").get<int>(), 0);
     EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
     EXPECT_EQ(s.at("first_collision").at("obstacle").get<std::string>(), "pillar");
+    const auto oracle = OracleClearance("screw_near_pillar.yaml", out, label, false);
+    EXPECT_LT(oracle.min_clearance_m, 0.0);
+    EXPECT_EQ(oracle.obstacle, "pillar");
   }
   // The scene section and one clearance file per solver (a row per point, a column per link).
   const auto& scene = m.at("scene");
@@ -297,6 +328,13 @@ TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   EXPECT_LT(srs.at("min_clearance_m").get<double>(), 0.0) << "q0 = 0 keeps the elbow above the tool, into the wall";
   EXPECT_GT(automatic.at("min_clearance_m").get<double>(), 0.0);
   EXPECT_EQ(automatic.at("collision_points").get<int>(), 0);
+  // By the test's own distances: srs_auto's written path (points and motions) clears the wall, srs's
+  // enters it.
+  const auto auto_oracle = OracleClearance("circle_near_wall.yaml", out, "srs_auto", true);
+  EXPECT_GT(auto_oracle.min_clearance_m, 0.0) << auto_oracle.where << ": " << auto_oracle.link;
+  const auto srs_oracle = OracleClearance("circle_near_wall.yaml", out, "srs", false);
+  EXPECT_LT(srs_oracle.min_clearance_m, 0.0);
+  EXPECT_EQ(srs_oracle.obstacle, "wall");
   EXPECT_GE(automatic.at("min_clearance_m").get<double>(), automatic.at("q0_search").at("baseline_min_clearance_m").get<double>());
   EXPECT_NEAR(automatic.at("q0_search").at("baseline_min_clearance_m").get<double>(), srs.at("min_clearance_m").get<double>(),
               1e-9) << "the baseline is the q0 = 0 run";
