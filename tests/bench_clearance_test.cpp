@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "scene/robot_geometry.h"
 #include "tests/clearance_oracle.h"
 #include "tests/test_support.h"
@@ -63,10 +63,10 @@ TEST(BenchClearance, WritesTheFiguresAndRepeatsThemForTheSameSeed) {
                                  "' --set task.screw_points=40 --set task.reset_points=20 --solvers srs"
                                  " --set outputs.plots=false --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  app::LoadOptions load;
+  scenario::LoadOptions load;
   load.set = {"task.screw_points=40", "task.reset_points=20"};
-  const app::ScenarioPlan plan = app::LoadScenarioPlan(scenario, load);
-  const app::Scenario& s = plan.runs.front();
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(scenario, load);
+  const scenario::Scenario& s = plan.runs.front();
   ASSERT_TRUE(s.spec.scene.has_value());
   const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
   double pillar = std::numeric_limits<double>::infinity();

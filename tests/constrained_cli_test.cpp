@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "scene/collision_world.h"
 #include "scene/motion_check.h"
 #include "scene/robot_geometry.h"
@@ -49,10 +49,10 @@ struct SceneCheck {
 SceneCheck ExpectCollisionFree(const std::string& scenario, const std::vector<std::string>& set,
                                const std::vector<Eigen::VectorXd>& path, double margin_m) {
   SceneCheck out;
-  app::LoadOptions load;
+  scenario::LoadOptions load;
   load.set = set;
-  const app::ScenarioPlan plan = app::LoadScenarioPlan(scenario, load);
-  const app::Scenario& s = plan.runs.front();
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(scenario, load);
+  const scenario::Scenario& s = plan.runs.front();
   EXPECT_TRUE(s.spec.scene.has_value()) << scenario << ": the plan scenarios have obstacles";
   if (!s.spec.scene) return out;
   const planner::SceneSpec& scene = *s.spec.scene;

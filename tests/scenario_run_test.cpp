@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
 #include "scene/robot_geometry.h"
 #include "tests/clearance_oracle.h"
@@ -47,8 +47,8 @@ std::size_t Lines(const fs::path& file) {
 // motion step.
 srsplan::testing::PathClearance OracleClearance(const std::string& scenario, const fs::path& out,
                                                 const std::string& label, bool motions) {
-  const app::ScenarioPlan plan = app::LoadScenarioPlan(Scenario(scenario));
-  const app::Scenario& s = plan.runs.front();
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(scenario));
+  const scenario::Scenario& s = plan.runs.front();
   EXPECT_TRUE(s.spec.scene.has_value());
   EXPECT_EQ(s.spec.scene->world.model, CollisionModel::kCapsules) << "the oracle knows capsules only";
   const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
