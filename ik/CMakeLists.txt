@@ -14,6 +14,7 @@ add_library(srsplan_ik
   srs_map_h.cpp
   srs_map_g.cpp
   srs_coupled_sum.cpp
+  srs_refine.cpp
   srs_solver.cpp
   solver_registry.cpp
   trac_ik_solver.cpp

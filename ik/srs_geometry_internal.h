@@ -33,4 +33,24 @@ inline Eigen::Matrix3d Bend(double t) {
   return R;
 }
 
+/** The reference direction of the swivel angle, perpendicular to the unit shoulder-wrist axis u: joint 1's
+ *  axis (C's z) made perpendicular to u, or C's x when u is (anti)parallel to joint 1's axis. */
+inline Eigen::Vector3d SwivelReference(const Eigen::Vector3d& u) {
+  Eigen::Vector3d ref = Eigen::Vector3d::UnitZ() - u.z() * u;
+  if (ref.norm() < 1e-6) ref = Eigen::Vector3d::UnitX() - u.x() * u;
+  return ref.normalized();
+}
+
+/** The swivel angle (rad, in (-pi, pi]) of the elbow P3 about the axis from the shoulder P2 to the wrist P4
+ *  (all in C), measured from SwivelReference, positive by the right hand about that axis; `elbow_radius_m`
+ *  receives the elbow's distance from the axis (0 when the elbow is straight and the angle undefined). */
+inline double SwivelOf(const Eigen::Vector3d& P2, const Eigen::Vector3d& P3, const Eigen::Vector3d& P4,
+                       double* elbow_radius_m) {
+  const Eigen::Vector3d u = (P4 - P2).normalized();
+  const Eigen::Vector3d ref = SwivelReference(u);
+  const Eigen::Vector3d e = (P3 - P2) - (P3 - P2).dot(u) * u;
+  if (elbow_radius_m) *elbow_radius_m = e.norm();
+  return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
+}
+
 }  // namespace srsplan::internal

@@ -157,6 +157,18 @@ HResult MapH(const HParams& p, const Vec3& P_nt, const Vec3& l4_hat, const Vec3&
   return r;
 }
 
+Vec3 MoveIntoReach(const HParams& p, const Vec3& P_nt, double slack_m) {
+  const Vec3 P2 = p.l1 * Vec3::UnitZ();
+  const WristRange range = WristDistanceRange(p.l2, p.l3, p.bend_max[1]);
+  const Vec3 w = P_nt - P2;
+  const double d = w.norm();
+  if (!(d > range.max_m || d < range.min_m) || d < 1e-12) return P_nt;  // inside (or no direction)
+  const double end = d > range.max_m ? range.max_m : range.min_m;
+  if (!(std::abs(d - end) <= slack_m)) return P_nt;
+  const double inside = d > range.max_m ? end - kSrsReachMoveInside * slack_m : end + kSrsReachMoveInside * slack_m;
+  return P2 + w * (inside / d);
+}
+
 void ElbowAndWrist(const SrsStructure& srs, const Eigen::Matrix<double, 7, 1>& theta, Vec3* P3, Vec3* P4) {
   // The paper's DH reduces to R_2 = Rz(t1) Ry(t2), R_4 = R_2 Rz(t3) Ry(t4) (a_n = 0, alpha = -+pi/2).
   const Eigen::Matrix3d R2 = Rz(theta[0]) * Bend(theta[1]);

@@ -41,6 +41,17 @@ struct HResult {
 HResult MapH(const HParams& p, const Eigen::Vector3d& P_nt, const Eigen::Vector3d& l4_hat,
              const Eigen::Vector3d& P3_start, const Eigen::Vector3d& P4_start);
 
+/**
+ * Beyond the paper, for arms that are SRS only within a tolerance (SrsStructure::approximate): a wrist
+ * target outside the range the idealised arm spans (WristDistanceRange) by at most `slack_m`
+ * (WristReachSlack) can still be a pose of the URDF's arm; it is moved along the ray from the shoulder
+ * into the range, kSrsReachMoveInside * slack_m inside its nearest end, so that the idealised answer is not
+ * the stretched (or fully bent) arm, where the URDF's Jacobian is singular in the direction the
+ * refinement must move. Every other target comes back unchanged (beyond the slack MapH reports it out of
+ * reach).
+ */
+Eigen::Vector3d MoveIntoReach(const HParams& p, const Eigen::Vector3d& P_nt, double slack_m);
+
 /** Elbow (frame 3 origin) and wrist (frame 5 origin) in C at paper angles theta. */
 void ElbowAndWrist(const SrsStructure& srs, const Eigen::Matrix<double, 7, 1>& theta, Eigen::Vector3d* P3,
                    Eigen::Vector3d* P4);

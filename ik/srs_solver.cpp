@@ -10,8 +10,10 @@
 
 #include "ik/kinematics.h"
 #include "ik/solver_registry.h"
+#include "ik/srs_geometry_internal.h"
 #include "ik/srs_map_g_internal.h"
 #include "ik/srs_map_h_internal.h"
+#include "ik/srs_refine_internal.h"
 
 namespace srsplan {
 namespace {
@@ -23,7 +25,7 @@ using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-constexpr int kMaxCandidates = 64;
+constexpr int kMaxCandidates = internal::kRefineMaxCandidates;
 
 class SrsWorkspace final : public IkWorkspace {
  public:
@@ -31,15 +33,8 @@ class SrsWorkspace final : public IkWorkspace {
   SrsSolveStats stats;
   Vec7 candidates[kMaxCandidates];
   internal::CoupledSumSlsqp slsqp;  // the paper's SLSQP, its NLopt objects made once
+  internal::RefineWorkspace refine;
 };
-
-// The reference direction of the swivel angle, perpendicular to the shoulder-wrist axis u: joint 1's axis
-// (C's z) made perpendicular to u, or C's x when u is (anti)parallel to joint 1's axis.
-Vec3 SwivelReference(const Vec3& u) {
-  Vec3 ref = Vec3::UnitZ() - u.z() * u;
-  if (ref.norm() < 1e-6) ref = Vec3::UnitX() - u.x() * u;
-  return ref.normalized();
-}
 
 }  // namespace
 
@@ -55,6 +50,14 @@ SrsSolver::SrsSolver(const RobotModel& model, SrsSolverOptions options)
   if (options_.max_iterations && *options_.max_iterations <= 0) {
     throw ModelError("SRS solver option max_iterations: expected a positive number");
   }
+  if (options_.max_total_iterations && *options_.max_total_iterations <= 0) {
+    throw ModelError("SRS solver option max_total_iterations: expected a positive number");
+  }
+  if (options_.refine_max_steps < 0) {
+    throw ModelError("SRS solver option refine_max_steps: expected a number >= 0");
+  }
+  reach_slack_m_ = WristReachSlack(srs_);
+  refine_ = options_.refine_on_model.value_or(srs_.approximate());
   limits_ = PaperLimits(srs_, model_);
   X_CB_ = srs_.X_BC.inverse();
   X_T7_ = srs_.X_7T.inverse();
@@ -118,11 +121,7 @@ SrsInitialState SrsSolver::InitialStateFromJoints(const Eigen::Ref<const Eigen::
 double SrsSolver::SwivelAngle(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   Vec3 P3, P4;
   internal::ElbowAndWrist(srs_, srs_.ToPaper(q), &P3, &P4);
-  const Vec3 P2(0, 0, srs_.l1);
-  const Vec3 u = (P4 - P2).normalized();
-  const Vec3 ref = SwivelReference(u);
-  const Vec3 e = (P3 - P2) - (P3 - P2).dot(u) * u;
-  return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
+  return internal::SwivelOf(Vec3(0, 0, srs_.l1), P3, P4, nullptr);
 }
 
 SrsInitialState SrsSolver::InitialStateFromSwivel(const Eigen::Isometry3d& X_BT, double swivel_rad) const {
@@ -135,7 +134,7 @@ SrsInitialState SrsSolver::InitialStateFromSwivel(const Eigen::Isometry3d& X_BT,
   // The elbow circle: centre at distance a from the shoulder along u, radius r (law of cosines).
   const double a = (srs_.l2 * srs_.l2 - srs_.l3 * srs_.l3 + d * d) / (2 * d);
   const double r = std::sqrt(std::max(0.0, srs_.l2 * srs_.l2 - a * a));
-  const Vec3 ref = SwivelReference(u);
+  const Vec3 ref = internal::SwivelReference(u);
   const Vec3 P3 = P2 + a * u + r * (std::cos(swivel_rad) * ref + std::sin(swivel_rad) * u.cross(ref));
   const Vec3 P4 = P3 + srs_.l3 * (P2 + d * u - P3).normalized();
   return {srs_.X_BC * P3, srs_.X_BC * P4};
@@ -182,8 +181,11 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
   hp.epsilon_tol = options_.epsilon_tol_m.value_or(options.position_tolerance_m);
   hp.fixed_point_tol = options_.fixed_point_tol_m > 0 ? options_.fixed_point_tol_m
                                                       : std::numeric_limits<double>::infinity();
-  hp.max_iterations = options.max_iterations.value_or(
-      options_.max_iterations.value_or(internal::DefaultHIterationCap(srs_.l2, srs_.l3, hp.epsilon_tol)));
+  const int derived_cap = internal::DefaultHIterationCap(srs_.l2, srs_.l3, hp.epsilon_tol);
+  const int per_start_cap = options.max_iterations.value_or(options_.max_iterations.value_or(derived_cap));
+  const long total_cap = options_.max_total_iterations
+                             ? *options_.max_total_iterations
+                             : std::max<long>(static_cast<long>(kSrsTotalCapStarts) * derived_cap, per_start_cap);
   for (int b = 0; b < 3; ++b) hp.bend_max[b] = limits_.bend_max[static_cast<std::size_t>(b)];
   internal::GParams gp;
   gp.eps1 = options_.eps1;
@@ -194,16 +196,29 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
   for (int i = 0; i < 7; ++i) gp.omit[i] = options_.omit_from_distance[static_cast<std::size_t>(i)];
   internal::CoupledSumSlsqp* slsqp = options_.closed_form_degenerate ? nullptr : &ws.slsqp;
   const Vec7 theta_init_paper = srs_.ToPaper(theta_init);
+  // Beyond the paper: on an arm that is SRS only within a tolerance, a target just outside the idealised
+  // arm's reach is moved onto it (h and g solve the moved target, the refinement the real one).
+  const Vec3 P_nt_h = internal::MoveIntoReach(hp, P_nt, reach_slack_m_);
+  const Vec3 P_des_g = P_des + (P_nt_h - P_nt);
 
   HResult h;
   internal::GResult g;
   IkStatus status = IkStatus::kNoConvergence;
   const char* reason = "";
+  long used = 0;
   for (int k = 0; k < n_starts; ++k) {
+    if (used >= total_cap) {
+      status = IkStatus::kNoConvergence;
+      reason = "the iterations of h reached the solve's total cap (max_total_iterations) before every initial "
+               "state was tried";
+      break;
+    }
     const Start& start_state = starts[k];
     ++ws.stats.q0_attempts;
     hp.exact_fixed_point = start_state.exact;
-    h = internal::MapH(hp, P_nt, l4_hat, start_state.P3, start_state.P4);
+    hp.max_iterations = static_cast<int>(std::min<long>(per_start_cap, total_cap - used));
+    h = internal::MapH(hp, P_nt_h, l4_hat, start_state.P3, start_state.P4);
+    used += h.iterations;
     ws.stats.h_iterations += h.iterations;
     if (h.status == HStatus::kOutOfReach) {
       status = IkStatus::kOutOfReach;
@@ -217,7 +232,7 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
                    : "the spatial iteration h (Eqs. 6-7) reached its iteration cap";
       continue;
     }
-    g = internal::MapG(srs_, gp, h.P3, h.P4, R_des, P_des, theta_init_paper, slsqp, ws.candidates, kMaxCandidates);
+    g = internal::MapG(srs_, gp, h.P3, h.P4, R_des, P_des_g, theta_init_paper, slsqp, ws.candidates, kMaxCandidates);
     ws.stats.g_case = g.case_number;
     ws.stats.candidates += g.candidates;
     ws.stats.accepted += g.accepted;
@@ -240,14 +255,27 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
   ws.P_B[3] = srs_.X_BC * P4_C;
   ws.P_B[4] = srs_.X_BC * Vec3(P4_C + srs_.l4 * l4_hat);  // P5 = P4'' + l4_hat l4
 
-  result->status = status;
-  result->reason = reason;
-  result->iterations = ws.stats.h_iterations;
   if (status == IkStatus::kSolved) {
     result->q = srs_.FromPaper(g.theta);
+    if (refine_) {
+      const internal::RefineResult refined = internal::RefineSrsAnswer(
+          model_, srs_, gp, R_des, P_des_g, ws.candidates, g.candidates, g.theta, theta_init_paper, X_BT,
+          options.position_tolerance_m, options.rotation_tolerance_rad, /*hold_swivel=*/P_nt_h == P_nt,
+          options_.refine_max_steps, &ws.refine, &result->q);
+      ws.stats.refined = true;
+      ws.stats.refine_steps = refined.steps;
+      if (!refined.converged) {
+        status = IkStatus::kNoConvergence;
+        reason = "the refinement on the model's kinematics (refine_on_model) did not reach the tolerances "
+                 "within refine_max_steps Newton steps";
+      }
+    }
   } else {
     result->q = theta_init;
   }
+  result->status = status;
+  result->reason = reason;
+  result->iterations = ws.stats.h_iterations;
   FillPoseError(model_, X_BT, result);
   finish();
 }

@@ -16,9 +16,22 @@ struct SrsSolverOptions {
   std::optional<Eigen::VectorXd> q0;
   /** How far axes that must meet may miss each other for the arm to count as SRS (m;
    *  ExtractSrsStructure). A vendor description whose axes miss by a fraction of a millimetre can be
-   *  accepted with a larger value; the IK then works on the idealised arm and its answers miss the
-   *  URDF's FK by up to about that offset, which FK-checked errors show. */
+   *  accepted with a larger value; h and g then work on the idealised arm, whose answers miss the URDF's
+   *  FK by up to SrsStructure::idealisation_position_bound_m (up to twice that for a target that only
+   *  the URDF's arm reaches, just outside the idealised arm's reach, which h moves onto it:
+   *  internal::MoveIntoReach) unless refine_on_model removes the miss. */
   double structure_tolerance_m{1e-4};
+  /** Beyond the paper: refine every solved answer on the model's own FK and Jacobian (damped Newton steps
+   *  from the SRS answer that hold its swivel angle; ik/srs_refine_internal.h) until it meets the request's
+   *  position and rotation tolerances on the URDF's arm itself. Solved then means solved on the URDF's
+   *  arm; an answer the steps cannot bring inside the tolerances is reported kNoConvergence (q the best
+   *  iterate). Unset = on for an arm that is SRS only within a tolerance (SrsStructure::approximate), off
+   *  for an exact SRS arm, where the SRS answer already meets the tolerances and the steps would be a
+   *  no-op. */
+  std::optional<bool> refine_on_model;
+  /** Newton steps of the refinement at most, per solve, over all the candidates it tries (at most 8 from
+   *  each; each step one FK, one Jacobian and eight evaluations of the swivel angle). */
+  int refine_max_steps{32};
   /** Tolerance eps_1 of the filters of Eq. (14). */
   double eps1{1e-3};
   /** Stopping tolerance eps_tol of h, ||P4'' - P_nt|| (m), also the bound of E (Eq. 39); unset = the
@@ -32,10 +45,17 @@ struct SrsSolverOptions {
    *  taken in closed form (the same point the iteration converges to, with no eps_tol-sized residue,
    *  so repeated paths do not drift by the stopping error). */
   bool exact_fixed_point{false};
-  /** Iteration cap of h (IkOptions::max_iterations overrides it); unset = derived from the arm and eps_tol
-   *  (internal::DefaultHIterationCap: 4 times the iterations the paper's rule needs near a straight elbow,
-   *  plus 2,000,000 for a bend creeping onto its limit; 2,409,757 on the iiwa 14 at eps_tol = 1e-6). */
+  /** Iteration cap of h per initial state (IkOptions::max_iterations overrides it); unset = derived from
+   *  the arm and eps_tol (internal::DefaultHIterationCap: 4 times the iterations the paper's rule needs
+   *  near a straight elbow, plus 2,000,000 for a bend creeping onto its limit; 2,409,757 on the iiwa 14 at
+   *  eps_tol = 1e-6). */
   std::optional<int> max_iterations;
+  /** Cap on the iterations of h in one solve, over q0 and every fallback initial state together: once
+   *  spent, no further initial state is tried (kNoConvergence). Unset = kSrsTotalCapStarts times the
+   *  derived cap per initial state (4,819,514 on the iiwa 14 at eps_tol = 1e-6), or the cap per initial
+   *  state in use if that is larger: a fallback solver works at most as long as two initial states that
+   *  run to the derived cap. With refine_on_model, at most refine_max_steps Newton steps follow. */
+  std::optional<int> max_total_iterations;
   /** Threshold below which |theta_i| (i = 2, 4, 6) counts as zero in the case split of Section 2.2. */
   double zero_angle_rad{1e-9};
   /** Beyond the paper: g also tries every 2 pi shift of a coupled sum of roll joints (Eqs. 22-37) that
@@ -55,6 +75,9 @@ struct SrsSolverOptions {
   std::vector<Eigen::VectorXd> fallback_q0;
 };
 
+/** The default cap on h's iterations in one solve, in caps per initial state (SrsSolverOptions). */
+constexpr int kSrsTotalCapStarts = 2;
+
 /** Where the first mapping h starts (Section 2.1, remark (1)): the elbow P3 and the wrist P4 in the model's
  *  base frame. The paper takes them from FK(q0). */
 struct SrsInitialState {
@@ -70,6 +93,8 @@ struct SrsSolveStats {
   int accepted{0};         ///< size of E (Eq. 39)
   int slsqp_calls{0};      ///< NLopt SLSQP runs
   int q0_attempts{0};      ///< 1 + fallback initial states tried
+  bool refined{false};     ///< the refinement on the model's kinematics ran (refine_on_model)
+  int refine_steps{0};     ///< its Newton steps
 };
 
 /**
@@ -89,6 +114,9 @@ class SrsSolver final : public IkSolver {
   const RobotModel& model() const override { return model_; }
   const SrsStructure& structure() const { return srs_; }
   const SrsSolverOptions& options() const { return options_; }
+  /** Whether solved answers are refined on the model's kinematics (refine_on_model, its default resolved
+   *  for this arm). */
+  bool refines_on_model() const { return refine_; }
   std::unique_ptr<IkWorkspace> MakeWorkspace() const override;
   using IkSolver::Solve;
   void Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const Eigen::VectorXd>& theta_init,
@@ -144,6 +172,8 @@ class SrsSolver final : public IkSolver {
   PaperJointLimits limits_;
   Eigen::Isometry3d X_CB_, X_T7_;
   std::vector<Start> starts_;
+  double reach_slack_m_{0.0};  // WristReachSlack
+  bool refine_{false};
 };
 
 }  // namespace srsplan

@@ -69,6 +69,38 @@ Eigen::Isometry3d DhTransform(double theta, double d, double alpha) {
 
 constexpr double kAlpha[7] = {-M_PI_2, M_PI_2, -M_PI_2, M_PI_2, -M_PI_2, M_PI_2, 0.0};
 
+// Beyond the paper: how far the URDF's arm is from the idealised one (SrsStructure's idealisation
+// bounds). Both arms put the tip at the same pose at q = 0 (X_7T is read there), so each is the
+// product of its joints' rotations applied to that pose (product of exponentials), and the difference
+// telescopes into one term per joint: the joint's rotation about its URDF axis against the same
+// rotation about the idealised axis, applied to a point of the idealised arm. For parallel axes a
+// distance delta apart that term is (I - R(q_i)) delta, of length 2 |sin(q_i / 2)| delta; a tilt e
+// between the axes adds at most 4 e times the point's distance from the axis.
+void SetIdealisationBounds(const RobotModel& model, const Line axis[7], SrsStructure* srs) {
+  constexpr double kTiltFactor = 4.0;  // > (pi / 2)(1 + sqrt 2), see SrsStructure
+  const Eigen::Vector3d P1 = srs->X_BC.translation();
+  const Eigen::Vector3d z_c = srs->X_BC.linear().col(2);
+  const double bend_height[3] = {srs->l1, srs->l1 + srs->l2, srs->l1 + srs->l2 + srs->l3};
+  const double arm_length = srs->l1 + srs->l2 + srs->l3 + srs->l4 + srs->X_7T.translation().norm();
+  double position = 0.0, rotation = 0.0;
+  for (int i = 0; i < 7; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    // A point of the idealised axis: joints 1, 3, 5, 7 turn about the arm line, 2, 4, 6 about lines
+    // through the ideal shoulder, elbow and wrist points at q = 0.
+    const Eigen::Vector3d c = i % 2 == 0 ? Eigen::Vector3d(P1 + (axis[i].point - P1).dot(z_c) * z_c)
+                                         : Eigen::Vector3d(P1 + bend_height[i / 2] * z_c);
+    Eigen::Vector3d delta = axis[i].point - c;
+    delta -= delta.dot(axis[i].direction) * axis[i].direction;
+    srs->axis_offset_m[k] = delta.norm();
+    const double range = std::min(M_PI, std::max(std::abs(model.lower_limits()[i]), std::abs(model.upper_limits()[i])));
+    const double tilt = srs->axis_tilt_rad[k];
+    position += 2.0 * std::sin(0.5 * range) * srs->axis_offset_m[k] + kTiltFactor * tilt * arm_length;
+    rotation += kTiltFactor * tilt;
+  }
+  srs->idealisation_position_bound_m = position;
+  srs->idealisation_rotation_bound_rad = rotation;
+}
+
 }  // namespace
 
 Eigen::Matrix<double, 7, 1> SrsStructure::ToPaper(const Eigen::Ref<const Eigen::VectorXd>& q_urdf) const {
@@ -135,6 +167,29 @@ PaperJointLimits PaperLimits(const SrsStructure& srs, const RobotModel& model) {
 
 WristRange WristDistanceRange(const SrsStructure& srs, const RobotModel& model) {
   return WristDistanceRange(srs.l2, srs.l3, PaperLimits(srs, model).bend_max[1]);
+}
+
+double WristReachSlack(const SrsStructure& srs) {
+  // The wrist point read from a pose moves with the tip's position and, through the tool's lever
+  // l4 + |p_7T|, with its rotation.
+  return srs.idealisation_position_bound_m +
+         srs.idealisation_rotation_bound_rad * (srs.l4 + srs.X_7T.translation().norm());
+}
+
+SrsErrorBounds UnrefinedErrorBounds(const SrsStructure& srs, double epsilon_tol_m) {
+  SrsErrorBounds b;
+  b.position_m = srs.idealisation_position_bound_m + epsilon_tol_m;
+  b.rotation_rad = srs.idealisation_rotation_bound_rad + epsilon_tol_m;
+  b.beyond_reach_position_m = b.position_m + (1.0 + kSrsReachMoveInside) * WristReachSlack(srs);
+  return b;
+}
+
+WristRange ReachableWristRange(const SrsStructure& srs, const RobotModel& model) {
+  WristRange r = WristDistanceRange(srs, model);
+  const double slack = WristReachSlack(srs);
+  r.min_m = std::max(0.0, r.min_m - slack);
+  r.max_m += slack;
+  return r;
 }
 
 SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
@@ -211,7 +266,8 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
   for (int i = 0; i < 7; ++i) {
     const Eigen::Vector3d& ref = (i % 2 == 0) ? z_c : y_c;
     const double c = axis[i].direction.dot(ref);
-    const double angle = std::acos(std::min(1.0, std::abs(c)));
+    const double angle = std::atan2(axis[i].direction.cross(ref).norm(), std::abs(c));  // exact near 0
+    srs.axis_tilt_rad[static_cast<std::size_t>(i)] = angle;
     if (angle > kAngleTol) {
       throw ModelError(src + ": not an SRS arm: at q = 0 the axis of joint '" + model.joint(i).name + "' is " +
                        Deg(angle) + (i % 2 == 0 ? " off the arm line" : " off parallel to joint 2's axis"));
@@ -242,6 +298,7 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
   srs.max_offset_m = std::max({r_shoulder, r_elbow, r_wrist, off_e, off_w});
   const Eigen::Isometry3d X_C70 = PaperForwardKinematics(srs, Eigen::Matrix<double, 7, 1>::Zero());
   srs.X_7T = X_C70.inverse() * X_CT0;
+  SetIdealisationBounds(model, axis, &srs);
 
   // Self-check: the paper's DH with these signs reproduces the URDF's FK (fixed, non-random angles).
   const double probe[3][7] = {{0.3, -0.7, 1.1, 1.2, -0.4, 0.9, -2.0},
@@ -253,7 +310,8 @@ SrsStructure ExtractSrsStructure(const RobotModel& model, double tolerance_m) {
     const Eigen::Isometry3d X_urdf = ForwardKinematics(model, q);
     const Eigen::Isometry3d X_dh = srs.X_BC * PaperForwardKinematics(srs, srs.ToPaper(q)) * srs.X_7T;
     const PoseError e = ComputePoseError(X_dh, X_urdf);
-    if (e.position_m > std::max(10 * tolerance_m, 1e-9) || e.rotation_rad > 1e-6) {
+    if (e.position_m > srs.idealisation_position_bound_m + 1e-9 ||
+        e.rotation_rad > srs.idealisation_rotation_bound_rad + 1e-9) {
       throw ModelError(src + ": not an SRS arm: the paper's DH model with the detected signs misses the URDF's "
                        "forward kinematics by " + Mm(e.position_m) + " / " + Deg(e.rotation_rad));
     }
