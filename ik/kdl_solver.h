@@ -8,7 +8,9 @@ namespace srsplan {
 
 /** Options of the KDL baseline. */
 struct KdlSolverOptions {
-  /** Newton iterations per solve (KDL's maxiter; IkOptions::max_iterations overrides it). */
+  /** Newton iterations per solve (KDL's maxiter; IkOptions::max_iterations overrides it): the bound on
+   *  the work of one solve, one start from theta_init and no restarts, each iteration one FK, one
+   *  Jacobian and one pseudo-inverse of the chain. */
   int max_iterations{100};
   /** KDL's eps on each twist component; unset = min(position, rotation tolerance) of IkOptions. */
   std::optional<double> eps;

@@ -24,6 +24,9 @@ enum class TracIkSolveType {
 /** Lower-case name ("speed", "distance", "manip1", "manip2"). */
 const char* to_string(TracIkSolveType type);
 
+/** TracIkOptions::max_work's default: the work (FK evaluations) of one solve at most. */
+constexpr int kTracIkDefaultMaxWork = 50'000;
+
 /** Options of the TRAC-IK baseline, fixed when the solver is made. */
 struct TracIkOptions {
   /** Time budget of one solve in s (TRAC-IK's default 5 ms); IkOptions::timeout_s overrides it. */
@@ -47,10 +50,14 @@ struct TracIkOptions {
   /** 1: both sides interleaved in the calling thread (deterministic). 2: the SQP side on one persistent
    *  helper thread owned by the workspace, the Newton side in the calling thread. */
   int workers{2};
-  /** Cap on the work of one solve (Newton steps plus SQP objective evaluations), a budget that does not
-   *  depend on the machine's speed; unset = none (the timeout alone). IkOptions::max_iterations
-   *  overrides it. */
-  std::optional<int> max_work;
+  /** Cap on the work of one solve (Newton steps plus SQP objective evaluations, each one FK of the
+   *  chain), a budget that does not depend on the machine's speed; the solve ends at the cap or the
+   *  timeout, whichever comes first. Within it each attempt of the Newton side runs at most 30 steps and
+   *  each of the SQP side at most 100 evaluations before a random restart. The default, 50,000, is about
+   *  18 times the work the default 5 ms budget allows on the measuring machine (2,770 per Distance solve,
+   *  docs/solvers.md), so it ends a solve only when the timeout is long or the machine fast. Unset = none
+   *  (the timeout alone). IkOptions::max_iterations overrides it. */
+  std::optional<int> max_work{kTracIkDefaultMaxWork};
 };
 
 class TracIkSolver;
