@@ -98,7 +98,9 @@ int RunModel(const ModelArgs& args) {
   std::string geometry_error;
   if (broken == 0) {
     try {
-      geometry = RobotGeometry::FromModel(model);
+      RobotGeometryOptions geometry_options;
+      geometry_options.srs_tolerance_m = tol_m;
+      geometry = RobotGeometry::FromModel(model, geometry_options);
     } catch (const ModelError& e) {
       geometry_error = e.what();
     }

@@ -46,7 +46,9 @@ struct SceneWorld {
 SceneWorld MakeWorld(const Scenario& s) {
   SceneWorld w;
   if (!s.spec.scene) return w;
-  w.geometry = std::make_unique<RobotGeometry>(RobotGeometry::FromModel(*s.model));
+  RobotGeometryOptions options;
+  options.srs_tolerance_m = s.spec.srs_tolerance_m;
+  w.geometry = std::make_unique<RobotGeometry>(RobotGeometry::FromModel(*s.model, options));
   w.world = std::make_unique<CollisionWorld>(*s.model, *w.geometry, s.spec.scene->obstacles, s.spec.scene->world);
   return w;
 }

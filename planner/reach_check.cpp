@@ -7,7 +7,7 @@ namespace srsplan::planner {
 
 std::optional<ReachViolation> FindPointOutOfReach(const RobotModel& model, const SrsStructure& srs,
                                                   const CartesianPath& path) {
-  const WristRange range = WristDistanceRange(srs, model);
+  const WristRange range = ReachableWristRange(srs, model);
   const double max_m = range.max_m, min_m = range.min_m;
   const Eigen::Vector3d p_shoulder = srs.X_BC * Eigen::Vector3d(0, 0, srs.l1);
   const Eigen::Isometry3d X_T7 = srs.X_7T.inverse();

@@ -21,8 +21,10 @@ struct ReachViolation {
 /**
  * Checks every target of `path` before solving: an SRS arm places its wrist point at
  * P4 = p_7 - l4 z_7, and can do so only if l2, l3 and the elbow angle |θ4| <= the joint-4 limit span
- * the distance |P4 - P2| (law of cosines). Returns the first point that is out of reach, if any.
- * Orientation reachability (the wrist's limits) is left to the solvers.
+ * the distance |P4 - P2| (law of cosines). For an arm that is SRS only within a tolerance the range is
+ * widened by the idealisation bound (ReachableWristRange), so that no pose the URDF's arm reaches is
+ * refused. Returns the first point that is out of reach, if any. Orientation reachability (the wrist's
+ * limits) is left to the solvers.
  */
 std::optional<ReachViolation> FindPointOutOfReach(const RobotModel& model, const SrsStructure& srs,
                                                   const CartesianPath& path);

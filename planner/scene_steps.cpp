@@ -20,7 +20,11 @@ class SceneStep final : public RunStep {
     if (!spec.scene) return;
     try {
       // A caller running many scenes with one robot may hand the geometry in.
-      if (!results->geometry) results->geometry = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*spec.model));
+      if (!results->geometry) {
+        RobotGeometryOptions options;
+        options.srs_tolerance_m = spec.srs_tolerance_m;  // the elbow links of an arm SRS within the run's tolerance
+        results->geometry = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*spec.model, options));
+      }
     } catch (const ModelError& e) {
       throw RunSpecError("robot.urdf", e.what());
     }

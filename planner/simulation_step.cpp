@@ -32,7 +32,9 @@ class SimulationStep final : public RunStep {
     std::unique_ptr<const RobotGeometry> own;
     const RobotGeometry* geometry = results->geometry.get();
     if (!geometry) {
-      own = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*spec.model));
+      RobotGeometryOptions options;
+      options.srs_tolerance_m = spec.srs_tolerance_m;
+      own = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*spec.model, options));
       geometry = own.get();
     }
     for (SolverOutcome& outcome : results->solvers) {

@@ -60,6 +60,9 @@ RobotGeometry RobotGeometry::FromModel(const RobotModel& model, const RobotGeome
     throw ModelError("robot geometry: circle_segments: expected an even number >= 4, got " +
                      std::to_string(options.circle_segments));
   }
+  if (!(options.srs_tolerance_m > 0.0)) {
+    throw ModelError("robot geometry: srs_tolerance_m: expected a positive number of metres");
+  }
   const int bodies = model.num_joints() + 1;
   RobotGeometry g;
   g.link_of_body_.assign(static_cast<std::size_t>(bodies), -1);
@@ -105,7 +108,7 @@ RobotGeometry RobotGeometry::FromModel(const RobotModel& model, const RobotGeome
   }
 
   try {
-    ExtractSrsStructure(model);
+    ExtractSrsStructure(model, options.srs_tolerance_m);
     // The elbow of an SRS arm is joint 4 (paper Fig. 1, P3): it joins bodies 3 and 4.
     g.elbow_bodies_ = std::array<int, 2>{3, 4};
     for (int body : *g.elbow_bodies_) {

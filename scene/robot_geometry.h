@@ -39,6 +39,10 @@ struct LinkGeometry {
 struct RobotGeometryOptions {
   /** Segments around the axis when a URDF cylinder or sphere is tessellated (>= 4, even). */
   int circle_segments{32};
+  /** How far axes that must meet may miss each other for the chain to count as SRS when the elbow links
+   *  are found (m; ExtractSrsStructure): the run's SRS tolerance, so that an arm accepted as SRS for the
+   *  IK has its elbow links too. */
+  double srs_tolerance_m{1e-4};
 };
 
 /**
@@ -69,7 +73,8 @@ class RobotGeometry {
   int LinkIndex(const std::string& name) const;
 
   /** The two bodies that meet at the elbow joint: for an SRS arm (ExtractSrsStructure accepts the
-   *  chain) joint 4 joins bodies 3 and 4. nullopt when the chain is not an SRS arm. */
+   *  chain at RobotGeometryOptions::srs_tolerance_m) joint 4 joins bodies 3 and 4. nullopt when the chain
+   *  is not an SRS arm. */
   const std::optional<std::array<int, 2>>& elbow_bodies() const { return elbow_bodies_; }
   /** Indices into links() of the elbow bodies that have geometry (0, 1 or 2 entries). */
   const std::vector<int>& elbow_links() const { return elbow_links_; }
