@@ -28,6 +28,7 @@ add_library(srsplan_app_core STATIC
   bench_ik_command.cpp
   bench_clearance_command.cpp
   robot_args.cpp
+  srs_approximation.cpp
   yaml_reader.cpp
   scenario_loader.cpp
   staged_directory.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 
 #include "app/atomic_file.h"
 #include "app/machine_info.h"
+#include "app/srs_approximation.h"
 #include "ik/solver_registry.h"
 #include "bench/ik_benchmark.h"
 #include "ik/srs_solver.h"
@@ -31,6 +33,9 @@ SeedPolicy ParseSeedPolicy(const std::string& s) {
 int RunBenchIk(const BenchIkArgs& args) {
   if (args.samples <= 0) throw std::invalid_argument("--samples: expected a positive number");
   if (!(args.tol > 0)) throw std::invalid_argument("--tol: expected a positive number");
+  if (args.srs_refine != "auto" && args.srs_refine != "on" && args.srs_refine != "off") {
+    throw std::invalid_argument("--srs-refine: expected auto, on or off, got '" + args.srs_refine + "'");
+  }
   const RobotModel model = LoadRobot(args.robot);
   const auto names = args.solvers.empty() ? DefaultBenchmarkSolvers() : ParseSolverList(args.solvers);
   std::vector<std::unique_ptr<IkSolver>> solvers;
@@ -39,12 +44,25 @@ int RunBenchIk(const BenchIkArgs& args) {
     SolverConfig config;
     config.name = name;
     config.srs.structure_tolerance_m = 1e-3 * args.robot.srs_tolerance_mm;
+    if (args.srs_refine != "auto") config.srs.refine_on_model = args.srs_refine == "on";
     try {
       solvers.push_back(MakeSolver(config, model));
     } catch (const ModelError& e) {
       throw ModelError(std::string(e.what()) + RobotAdvice(e.kind(), RobotArgsContext::kCommandLine), e.kind());
     }
     pointers.push_back(solvers.back().get());
+  }
+  // The SRS idealisation of this arm at the tolerance in use, and which SRS solvers refine.
+  std::optional<SrsStructure> srs;
+  try {
+    srs = ExtractSrsStructure(model, 1e-3 * args.robot.srs_tolerance_mm);
+  } catch (const ModelError&) {
+  }
+  SrsSolverLabels srs_labels;
+  for (const IkSolver* s : pointers) {
+    if (const auto* srs_solver = dynamic_cast<const SrsSolver*>(s)) {
+      (srs_solver->refines_on_model() ? srs_labels.refined : srs_labels.unrefined).push_back(s->name());
+    }
   }
 
   IkBenchmarkConfig config;
@@ -65,6 +83,8 @@ int RunBenchIk(const BenchIkArgs& args) {
   // Where the SRS IK's time goes: counters of h and g per solver (issue 3's profile).
   struct SrsProfile {
     long solves{0}, h_iterations{0}, candidates{0}, accepted{0}, slsqp{0}, attempts{0};
+    long refined{0}, refine_steps{0};
+    int refine_steps_max{0};
     std::vector<int> h_its;
     std::map<int, long> cases;
   };
@@ -82,6 +102,11 @@ int RunBenchIk(const BenchIkArgs& args) {
     p.slsqp += st.slsqp_calls;
     p.attempts += st.q0_attempts;
     ++p.cases[st.g_case];
+    if (st.refined) {
+      ++p.refined;
+      p.refine_steps += st.refine_steps;
+      p.refine_steps_max = std::max(p.refine_steps_max, st.refine_steps);
+    }
   };
   const IkBenchmarkReport report = RunIkBenchmark(model, pointers, config);
   const std::string machine = MachineDescription();
@@ -91,6 +116,11 @@ int RunBenchIk(const BenchIkArgs& args) {
               model.num_joints(), model.tip_link().c_str());
   std::printf("samples %d, tol %g (position m and rotation rad), seeds %s, rng seed %llu\n", report.samples,
               report.tol, to_string(config.seed_policy), args.seed);
+  if (srs) {
+    for (const auto& line : SrsToleranceLines(*srs, args.robot.srs_tolerance_mm, args.tol, srs_labels)) {
+      std::printf("%s\n", line.c_str());
+    }
+  }
   std::printf("FK floor: %.3f us per call\n", report.fk_us);
   int width = 6;
   for (const auto& s : report.solvers) width = std::max(width, static_cast<int>(s.name.size()));
@@ -110,6 +140,10 @@ int RunBenchIk(const BenchIkArgs& args) {
                 p.h_its[p.h_its.size() / 2], p.h_its[static_cast<std::size_t>(0.99 * (p.h_its.size() - 1))],
                 p.h_its.back(), p.candidates / n, p.accepted / n, p.slsqp, p.attempts / n);
     for (const auto& [c, k] : p.cases) std::printf(" %d:%ld", c, k);
+    if (p.refined > 0) {
+      std::printf("; refined on the URDF's kinematics %ld, Newton steps mean %.2f max %d", p.refined,
+                  static_cast<double>(p.refine_steps) / static_cast<double>(p.refined), p.refine_steps_max);
+    }
     std::printf("\n");
   }
 
@@ -118,6 +152,7 @@ int RunBenchIk(const BenchIkArgs& args) {
     j["machine"] = machine;
     j["robot"] = model.source_name();
     j["srs_tolerance_mm"] = args.robot.srs_tolerance_mm;
+    if (srs) AddSrsToleranceJson(*srs, args.tol, srs_labels, &j);
     j["samples"] = report.samples;
     j["tol"] = report.tol;
     j["seed"] = args.seed;

@@ -16,6 +16,9 @@ struct BenchIkArgs {
   std::string json_path;
   int max_iterations{0};  ///< 0 = each solver's default
   double timeout_ms{0};   ///< 0 = each solver's default
+  /** SRS solvers' refinement on the URDF's kinematics: "auto" (on for an arm that is SRS only within the
+   *  tolerance), "on" or "off". */
+  std::string srs_refine{"auto"};
   bool quiet{false};
 };
 

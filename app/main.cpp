@@ -60,6 +60,11 @@ int main(int argc, char** argv) {
   bench_ik_cmd->add_option("--json", bench_ik.json_path, "Also write the figures as JSON to this file");
   bench_ik_cmd->add_option("--max-iterations", bench_ik.max_iterations, "Iteration cap (default: per solver)");
   bench_ik_cmd->add_option("--timeout-ms", bench_ik.timeout_ms, "Time budget per solve (default: per solver)");
+  bench_ik_cmd->add_option("--srs-refine", bench_ik.srs_refine,
+                           "SRS solvers refine on the URDF's kinematics: auto (on for an arm SRS only within "
+                           "--srs-tolerance-mm), on or off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
   bench_ik_cmd->add_flag("--quiet", bench_ik.quiet, "No progress display");
 
   srsplan::app::BenchClearanceArgs bench_clearance;

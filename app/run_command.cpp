@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,6 +18,7 @@
 #include "app/report.h"
 #include "app/run_results.h"
 #include "app/scenario_loader.h"
+#include "app/srs_approximation.h"
 #include "app/staged_directory.h"
 #include "planner/path_runner.h"
 
@@ -153,6 +155,24 @@ void PrintSimulationTable(const planner::RunResults& results) {
   }
 }
 
+// The arm's SRS idealisation at the run's tolerance (none when the arm is not SRS) and which of the run's
+// SRS solvers refine on the URDF's kinematics.
+std::optional<SrsStructure> RunSrsStructure(const Scenario& s, SrsSolverLabels* labels) {
+  std::optional<SrsStructure> srs;
+  try {
+    srs = ExtractSrsStructure(*s.model, s.spec.srs_tolerance_m);
+  } catch (const ModelError&) {
+    return srs;
+  }
+  for (const auto& entry : s.spec.solvers) {
+    const SolverSpec* spec = FindSolver(entry.config.name);
+    if (!spec || spec->family != SolverFamily::kSrs) continue;
+    (entry.config.srs.refine_on_model.value_or(srs->approximate()) ? labels->refined : labels->unrefined)
+        .push_back(entry.label);
+  }
+  return srs;
+}
+
 // Writes one run's files into `dir` and returns its metrics.json object.
 nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
                         const std::string& machine) {
@@ -186,6 +206,10 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
                 {"tip_link", s.model->tip_link()},
                 {"package_path", s.robot.package_path},
                 {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
+  SrsSolverLabels srs_labels;
+  if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+    AddSrsToleranceJson(*srs, s.spec.ik.position_tolerance_m, srs_labels, &j["robot"]);
+  }
   // The registered name of the solver that ran under each label (its name(), from the registry).
   nlohmann::json names = nlohmann::json::object();
   for (const auto& o : outcomes) names[o.label] = o.solver_name;
@@ -282,6 +306,13 @@ int RunScenario(const RunArgs& args) {
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const Scenario& s = plan.runs[i];
     const std::string name = s.run_name.empty() ? s.name : s.run_name;
+    SrsSolverLabels srs_labels;
+    if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+      for (const auto& line : SrsToleranceLines(*srs, s.robot.srs_tolerance_mm, s.spec.ik.position_tolerance_m,
+                                                srs_labels)) {
+        std::printf("%s\n", line.c_str());
+      }
+    }
     PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
     PrintClearanceTable(results[i]);
     PrintSimulationTable(results[i]);

@@ -175,8 +175,9 @@ const Section<SolverBuild>& TracIkSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.tracik.timeout_s = 1e-3 * internal::Positive(c.doc, n, f);
        }},
-      {"max_work", "none", "cap on a solve's work (Newton steps + SQP evaluations): a budget independent of the "
-                           "machine's speed (with `workers: 1`, bit-reproducible)",
+      {"max_work", Int(*TracIkOptions{}.max_work),
+       "cap on a solve's work (Newton steps + SQP evaluations): a budget independent of the machine's speed (with "
+       "`workers: 1`, bit-reproducible); the solve ends at the cap or the timeout, whichever comes first",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.tracik.max_work = static_cast<int>(internal::Integer(c.doc, n, f, 1, 1'000'000'000));
        }},
@@ -232,9 +233,21 @@ const Section<SolverBuild>& SrsSection() {
       {"exact_fixed_point", YesNo(SrsSolverOptions{}.exact_fixed_point) + " (true for `srs_exact*`)",
        "take h's limit point in closed form",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) { b->exact = internal::Bool(c.doc, n, f); }},
-      {"max_iterations", "4 l2 l3 / (2 (l2 + l3) ε_tol) + 2,000,000", "iteration cap of h (2,409,757 on the iiwa 14 at 1e-6)",
+      {"max_iterations", "4 l2 l3 / (2 (l2 + l3) ε_tol) + 2,000,000",
+       "iteration cap of h per initial state (2,409,757 on the iiwa 14 at 1e-6)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
          b->config.srs.max_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1, 1'000'000'000));
+       }},
+      {"max_total_iterations", Int(kSrsTotalCapStarts) + " x the derived `max_iterations`",
+       "iteration cap of h over q0 and every fallback initial state of one solve (4,819,514 on the iiwa 14 at 1e-6)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
+         b->config.srs.max_total_iterations = static_cast<int>(internal::Integer(c.doc, n, f, 1, 1'000'000'000));
+       }},
+      {"refine_on_model", "true for an arm that is SRS only within `robot.srs_tolerance_mm`, else false",
+       "beyond the paper: damped Newton steps on the URDF's own kinematics from the SRS answer, holding its "
+       "swivel, until the answer meets `tolerances` on the URDF's arm (docs/solvers.md)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {
+         b->config.srs.refine_on_model = internal::Bool(c.doc, n, f);
        }},
       {"omit_from_distance", "[]", "joint numbers (1..7) left out of Eq. (41)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SolverBuild* b) {

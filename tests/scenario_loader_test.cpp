@@ -347,6 +347,30 @@ TEST_F(LoaderTest, NewFieldsReachTheSpec) {
             std::string::npos);
 }
 
+TEST_F(LoaderTest, SrsWorkCapAndRefinementKeysReachTheSolver) {
+  const Scenario s = std::move(Load(Robot() +
+                                    "initial_joints: [0.526, -0.609, 0, 1.431, 0, -1.102, 0.526]\n"
+                                    "solvers:\n"
+                                    "  srs: {max_total_iterations: 1234, refine_on_model: true}\n"
+                                    "  plain: {solver: srs_exact, refine_on_model: false}\n"
+                                    "  tracik: {}\n"
+                                    "task: {kind: circle, radius_m: 0.1}\n")
+                                   .runs[0]);
+  EXPECT_EQ(*s.spec.solvers[0].config.srs.max_total_iterations, 1234);
+  EXPECT_EQ(*s.spec.solvers[0].config.srs.refine_on_model, true);
+  EXPECT_EQ(*s.spec.solvers[1].config.srs.refine_on_model, false);
+  EXPECT_FALSE(s.spec.solvers[1].config.srs.max_total_iterations.has_value());
+  EXPECT_EQ(*s.spec.solvers[2].config.tracik.max_work, 50000);  // TRAC-IK's work is capped by default
+  EXPECT_NE(Error(Robot() + "initial_joints: [0, 0, 0, 0, 0, 0, 0]\nsolvers: {srs: {max_total_iterations: 0}}\n"
+                            "task: {kind: circle, radius_m: 0.1}\n")
+                .find("solvers.srs.max_total_iterations: expected a positive integer, got 0"),
+            std::string::npos);
+  EXPECT_NE(Error(Robot() + "initial_joints: [0, 0, 0, 0, 0, 0, 0]\nsolvers: {srs: {refine_on_model: 3}}\n"
+                            "task: {kind: circle, radius_m: 0.1}\n")
+                .find("solvers.srs.refine_on_model"),
+            std::string::npos);
+}
+
 TEST_F(LoaderTest, TheSrsIkOnANonSrsArmIsAnErrorSayingHowToAcceptIt) {
   // Joint 2 moved 0.436 mm sideways, as in a vendor description: KDL still runs, the SRS IK is refused
   // at its solver entry with the offset and the field that accepts it.
@@ -381,10 +405,10 @@ TEST_F(LoaderTest, AnUnreachablePathIsThePipelinesErrorNamingTheTask) {
   }
 }
 
-TEST(ScenarioReference, TheReadmeTableIsTheFieldTable) {
-  // The README's "Scenario file reference" is generated from the loader's field table (srsplan
-  // reference prints it); this keeps the two from drifting apart.
-  const std::string readme = srsplan::testing::ReadText(SRSPLAN_SOURCE_DIR "/README.md");
+TEST(ScenarioReference, TheDocsTableIsTheFieldTable) {
+  // docs/scenario-files.md's key table is generated from the loader's field table (srsplan reference
+  // prints it); this keeps the two from drifting apart.
+  const std::string readme = srsplan::testing::ReadText(SRSPLAN_SOURCE_DIR "/docs/scenario-files.md");
   const std::string begin = "<!-- scenario-reference:begin (srsplan reference) -->\n";
   const std::string end = "<!-- scenario-reference:end -->";
   const auto a = readme.find(begin), b = readme.find(end);
