@@ -85,21 +85,36 @@ TEST(ModelCommand, ASubMillimetreOffsetIsReportedAndAcceptedWithATolerance) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("--srs-tolerance-mm"));
 
-  // With it the IK runs on the idealised arm: its own flag says solved, the FK check against the URDF
-  // sees the offset (hundreds of µm, far above tol = 1e-6) and the strict rate says so.
+  // With it and without refinement the IK runs on the idealised arm: its own flag says solved, the FK
+  // check against the URDF sees the offset (hundreds of µm, far above tol = 1e-6) and the strict rate says
+  // so.
   const fs::path json = dir / "bench.json";
   r = RunSrsplan(dir.path(), "bench ik --urdf '" + urdf + "'" + Package() +
-                                 " --srs-tolerance-mm 0.5 --solvers srs_exact,kdl --samples 40 --tol 1e-6 --quiet --json '" +
-                                 json.string() + "'");
+                                 " --srs-tolerance-mm 0.5 --srs-refine off --solvers srs_exact,kdl --samples 40 --tol 1e-6 "
+                                 "--quiet --json '" + json.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(ReadText(json));
+  EXPECT_THAT(r.out, HasSubstr("SRS tolerance 0.500 mm; axis offsets measured: shoulder 0.436 mm"));
+  EXPECT_THAT(r.out, HasSubstr("not refined (srs_exact): strict errors up to about"));
+  auto j = nlohmann::json::parse(ReadText(json));
   EXPECT_DOUBLE_EQ(j.at("srs_tolerance_mm").get<double>(), 0.5);
+  EXPECT_NEAR(j.at("srs_offsets_mm").at("shoulder").get<double>(), 0.436, 1e-6);
+  EXPECT_EQ(j.at("srs_refinement").at("srs_exact"), false);
   const auto& srs = j.at("solvers").at(0);
   EXPECT_EQ(srs.at("name"), "srs_exact");
   EXPECT_GE(srs.at("own_success_rate").get<double>(), 0.9);
   EXPECT_LE(srs.at("solve_rate").get<double>(), 0.1);
   const auto& kdl = j.at("solvers").at(1);
   EXPECT_GT(kdl.at("solve_rate").get<double>(), 0.2) << "KDL works on the URDF itself";
+
+  // By default an approximate arm's answers are refined on the URDF's kinematics: strict, to tol.
+  r = RunSrsplan(dir.path(), "bench ik --urdf '" + urdf + "'" + Package() +
+                                 " --srs-tolerance-mm 0.5 --solvers srs_exact --samples 40 --tol 1e-6 --quiet --json '" +
+                                 json.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("refined on the URDF's kinematics (srs_exact): strict errors up to the tolerance (1e-06 m)"));
+  j = nlohmann::json::parse(ReadText(json));
+  EXPECT_EQ(j.at("srs_refinement").at("srs_exact"), true);
+  EXPECT_GE(j.at("solvers").at(0).at("solve_rate").get<double>(), 0.95);
 }
 
 TEST(ModelCommand, MissingAndBrokenMeshesAreAllReported) {

@@ -306,6 +306,47 @@ TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   EXPECT_EQ(m.at("solver_names").at("srs_auto").get<std::string>(), "srs");
 }
 
+TEST(ScenarioRun, AnArmSrsOnlyWithinAToleranceIsRefinedDriftFreeAndItsElbowChecked) {
+  // The offset test arm (tests/data/iiwa14_offset.urdf: axes 0.2 mm and 0.436 mm off) on the wall
+  // scenario. Refined (the default on such an arm) the SRS IK meets the 1e-6 m tolerance on the URDF's own
+  // FK at every point and returns to its start; unrefined it misses by up to the idealisation bound,
+  // 2 sin(60 deg) (0.2 + 0.386) mm + 2 sin(87.5 deg) 0.406 mm = 1.826 mm, which the run prints and records.
+  ScopedTempDir tmp("scenario_run");
+  const fs::path out = tmp / "offset";
+  const std::string urdf = SRSPLAN_SOURCE_DIR "/tests/data/iiwa14_offset.urdf";
+  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
+                                           "' --set outputs.plots=false --set task.cycles=2 --set task.points_per_cycle=40"
+                                           " --set 'robot.urdf=" + urdf + "' --set robot.srs_tolerance_mm=0.5"
+                                           " --set 'solvers.plain={solver: srs_exact, refine_on_model: false}'"
+                                           " --solvers srs,plain");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("SRS tolerance 0.500 mm; axis offsets measured: shoulder 0.200 mm, elbow 0.000 mm, wrist 0.436 mm"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("refined on the URDF's kinematics (srs): strict errors up to the tolerance (1e-06 m)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not refined (plain): strict errors up to about 1.827 mm"), std::string::npos) << r.out;
+  const auto m = Metrics(out);
+  const auto& robot = m.at("robot");
+  EXPECT_DOUBLE_EQ(robot.at("srs_tolerance_mm").get<double>(), 0.5);
+  EXPECT_NEAR(robot.at("srs_offsets_mm").at("wrist").get<double>(), 0.436, 0.001);
+  EXPECT_NEAR(robot.at("srs_idealisation_bound_mm").get<double>(),
+              2 * std::sin(M_PI / 3) * (0.2 + 0.386) + 2 * std::sin(87.5 * M_PI / 180) * 0.406, 1e-5);
+  EXPECT_EQ(robot.at("srs_refinement").at("srs"), true);
+  EXPECT_EQ(robot.at("srs_refinement").at("plain"), false);
+  const auto& refined = m.at("solvers").at("srs");
+  EXPECT_EQ(refined.at("failures").get<int>(), 0);
+  EXPECT_EQ(refined.at("strict_failures").get<int>(), 0);
+  EXPECT_LE(refined.at("max_position_error_m").get<double>(), 1e-6);
+  EXPECT_LE(refined.at("final_drift_rad").get<double>(), 1e-9);
+  const auto& plain = m.at("solvers").at("plain");
+  EXPECT_EQ(plain.at("failures").get<int>(), 0);
+  EXPECT_EQ(plain.at("strict_failures").get<int>(), 81);
+  EXPECT_GT(plain.at("max_position_error_m").get<double>(), 1e-4);
+  EXPECT_LE(plain.at("max_position_error_m").get<double>(), 1.8273e-3);
+  // The elbow links are found at the run's tolerance: the elbow's clearance to the wall is measured.
+  EXPECT_TRUE(refined.at("min_elbow_clearance_m").is_number()) << refined.dump();
+}
+
 TEST(ScenarioRun, BadScenesNameTheFileAndTheField) {
   const std::string robot = "robot: {urdf: " + srsplan::testing::IiwaUrdfPath() + "}\n";
   const std::string body =
