@@ -2,13 +2,13 @@
 
 #include <string>
 
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 namespace srsplan::app {
 
 /** Arguments of `srsplan model`. */
 struct ModelArgs {
-  RobotArgs robot;
+  scenario::RobotArgs robot;
   /** Write the report as JSON to this file ("-" = standard output) instead of the table. */
   std::string json_path;
 };
