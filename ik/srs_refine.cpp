@@ -160,9 +160,17 @@ RefineResult RefineSrsAnswer(const RobotModel& model, const SrsStructure& srs, c
     ws->distance[static_cast<std::size_t>(c)] = distance;
     ++n;
   }
-  std::stable_sort(ws->order.begin(), ws->order.begin() + n, [&](int a, int b) {
-    return ws->distance[static_cast<std::size_t>(a)] < ws->distance[static_cast<std::size_t>(b)];
-  });
+  // A stable insertion sort (std::stable_sort may allocate a buffer; n is at most kRefineMaxCandidates).
+  for (int k = 1; k < n; ++k) {
+    const int c = ws->order[static_cast<std::size_t>(k)];
+    int j = k;
+    for (; j > 0 && ws->distance[static_cast<std::size_t>(c)] <
+                        ws->distance[static_cast<std::size_t>(ws->order[static_cast<std::size_t>(j - 1)])];
+         --j) {
+      ws->order[static_cast<std::size_t>(j)] = ws->order[static_cast<std::size_t>(j - 1)];
+    }
+    ws->order[static_cast<std::size_t>(j)] = c;
+  }
   for (int k = 0; k < n && total.steps < max_steps; ++k) {
     *q = srs.FromPaper(candidates[ws->order[static_cast<std::size_t>(k)]]);
     const RefineResult r = RefineOnModel(model, srs, X_BT, position_tolerance_m, rotation_tolerance_rad, hold_swivel,

@@ -17,7 +17,7 @@
 namespace srsplan::internal {
 
 /** Newton steps from one candidate at most. From an SRS answer a few tenths of a millimetre off, one or two
- *  steps reach 1e-6 m (measured on the offset test arm: 99.6% of solves within 3 steps). */
+ *  steps reach 1e-6 m (bench ik on the offset test arm: 1.49 steps per solve on average, docs/solvers.md). */
 constexpr int kRefineStepsPerCandidate = 8;
 /** A candidate is given up when a step does not shrink its error to this fraction of the last one. */
 constexpr double kRefineStallRatio = 0.9;

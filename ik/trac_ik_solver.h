@@ -53,9 +53,9 @@ struct TracIkOptions {
   /** Cap on the work of one solve (Newton steps plus SQP objective evaluations, each one FK of the
    *  chain), a budget that does not depend on the machine's speed; the solve ends at the cap or the
    *  timeout, whichever comes first. Within it each attempt of the Newton side runs at most 30 steps and
-   *  each of the SQP side at most 100 evaluations before a random restart. The default, 50,000, is about
-   *  18 times the work the default 5 ms budget allows on the measuring machine (2,770 per Distance solve,
-   *  docs/solvers.md), so it ends a solve only when the timeout is long or the machine fast. Unset = none
+   *  each of the SQP side at most 100 evaluations before a random restart. The default, 50,000, is far
+   *  above the work the default 5 ms budget allows (docs/solvers.md), so it ends a solve only when the
+   *  timeout is long or the machine fast. Unset = none
    *  (the timeout alone). IkOptions::max_iterations overrides it. */
   std::optional<int> max_work{kTracIkDefaultMaxWork};
 };

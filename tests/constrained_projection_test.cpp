@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ik/kinematics.h"
+#include "ik/srs_solver.h"
 #include "planner/constrained/srs_projection.h"
 #include "test_support.h"
 
@@ -238,6 +240,38 @@ TEST(SrsProjection, ProjectionAndSolveFromDoNotAllocate) {
   g_count_allocations = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(projected, 150);
+}
+
+TEST(SrsRefinement, ARefinedSolveOnTheOffsetArmDoesNotAllocate) {
+  // The SRS IK on tests/data/iiwa14_offset.urdf (SRS within 0.5 mm) refines every answer on the URDF's
+  // kinematics; the Newton steps work in the solver's workspace (counted by this program's operator new).
+  const RobotModel model = RobotModel::FromUrdfFile(SRSPLAN_SOURCE_DIR "/tests/data/iiwa14_offset.urdf");
+  SrsSolverOptions options;
+  options.structure_tolerance_m = 5e-4;
+  const SrsSolver solver(model, options);
+  ASSERT_TRUE(solver.refines_on_model());
+  auto ws = solver.MakeWorkspace();
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::Isometry3d> targets;
+  for (int s = 0; s < 200; ++s) targets.push_back(ForwardKinematics(model, RandomJoints(model, rng)));
+  IkOptions ik;
+  ik.position_tolerance_m = 1e-6;
+  ik.rotation_tolerance_rad = 1e-6;
+  const Eigen::VectorXd seed = Eigen::VectorXd::Zero(7);
+  IkResult r;
+  solver.Solve(targets[0], seed, ik, *ws, &r);  // sizes r.q
+  int solved = 0, stepped = 0;
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (const auto& X : targets) {
+    solver.Solve(X, seed, ik, *ws, &r);
+    solved += r.solved();
+    stepped += SrsSolver::Stats(*ws).refine_steps > 0;
+  }
+  g_count_allocations = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GE(solved, 195);
+  EXPECT_GE(stepped, 150);  // the Newton steps ran
 }
 
 }  // namespace

@@ -224,7 +224,7 @@ TEST_P(Refinement, ReachesTheStrictToleranceOnTheUrdfAndKeepsTheSwivel) {
     refined.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws_r, &again);
     for (int i = 0; i < 7; ++i) EXPECT_EQ(again.q[i], r.q[i]);
   }
-  EXPECT_GE(solved, kSamples - 3);  // 99.9% over 100,000 (docs/solvers.md)
+  EXPECT_GE(solved, kSamples - 3);  // bench ik: 99.93% of 10,000 (docs/solvers.md)
   EXPECT_GE(held, kSamples * 9 / 10);
 }
 
