@@ -244,7 +244,9 @@ TEST(SrsProjection, ProjectionAndSolveFromDoNotAllocate) {
 
 TEST(SrsRefinement, ARefinedSolveOnTheOffsetArmDoesNotAllocate) {
   // The SRS IK on tests/data/iiwa14_offset.urdf (SRS within 0.5 mm) refines every answer on the URDF's
-  // kinematics; the Newton steps work in the solver's workspace (counted by this program's operator new).
+  // kinematics; the Newton steps work in the solver's workspace. Counted: this program's operator new (the
+  // standard library's containers and buffers); Eigen's dynamic matrices go through malloc and are not
+  // counted, the refinement's are fixed-size.
   const RobotModel model = RobotModel::FromUrdfFile(SRSPLAN_SOURCE_DIR "/tests/data/iiwa14_offset.urdf");
   SrsSolverOptions options;
   options.structure_tolerance_m = 5e-4;
