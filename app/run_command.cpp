@@ -17,6 +17,7 @@
 #include "planner/scenario/results_writer.h"
 #include "planner/scenario/scenario_loader.h"
 #include "planner/scenario/scenario_run.h"
+#include "planner/scenario/srs_approximation.h"
 #include "planner/scenario/staged_directory.h"
 #include "scene/physics/screw_simulation.h"
 
@@ -224,6 +225,13 @@ int RunScenario(const RunArgs& args) {
       unsolved_plan = unsolved_plan || planner::NoPlanSolved(results[i]);
     } else {
       const std::string name = s.run_name.empty() ? s.name : s.run_name;
+      SrsSolverLabels srs_labels;
+      if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+        for (const auto& line : SrsToleranceLines(*srs, s.robot.srs_tolerance_mm, s.spec.ik.position_tolerance_m,
+                                                  srs_labels)) {
+          std::printf("%s\n", line.c_str());
+        }
+      }
       PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
     }
     PrintClearanceTable(results[i]);

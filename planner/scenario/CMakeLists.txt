@@ -18,6 +18,7 @@ add_library(srsplan_scenario
   scenario_run.cpp
   staged_directory.cpp
   results_writer.cpp
+  srs_approximation.cpp
   gnuplot_plots.cpp
 )
 add_library(srsplan::scenario ALIAS srsplan_scenario)

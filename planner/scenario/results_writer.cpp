@@ -9,6 +9,7 @@
 #include "planner/constrained/tool_constraint.h"
 #include "planner/scenario/atomic_file.h"
 #include "planner/scenario/gnuplot_plots.h"
+#include "planner/scenario/srs_approximation.h"
 
 namespace srsplan::scenario {
 
@@ -482,6 +483,10 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
                 {"tip_link", s.model->tip_link()},
                 {"package_path", s.robot.package_path},
                 {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
+  SrsSolverLabels srs_labels;
+  if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+    AddSrsToleranceJson(*srs, s.spec.ik.position_tolerance_m, srs_labels, &j["robot"]);
+  }
   // The registered name of the solver that ran under each label (its name(), from the registry; a
   // plan's projection).
   nlohmann::json names = nlohmann::json::object();
