@@ -137,6 +137,7 @@ GResult MapG(const SrsStructure& srs, const GParams& p, const Vec3& P3, const Ve
     const double bend_pos = std::atan2(rho, v.z());
     const double sum_pos = std::atan2(v.y(), v.x());
     for (const double s : {1.0, -1.0}) {
+      if (p.branch[b] != 0 && s != p.branch[b]) continue;  // one branch only: the other sign is not tried
       Node child = node;
       double bend = s * bend_pos;
       // A joint that h put exactly on its limit may exceed it by round-off: clamp that much back.
@@ -189,6 +190,8 @@ GResult MapG(const SrsStructure& srs, const GParams& p, const Vec3& P3, const Ve
       best = distance;
       g.theta = theta;
       g.found = true;
+      g.position_error = e.position_m;
+      g.rotation_error = e.rotation_rad;
     }
   }
   return g;

@@ -16,6 +16,9 @@ struct GParams {
   /** Beyond the paper: also try every 2 pi shift of a coupled sum that fits the joints' range (the paper
    *  takes the principal value, |sum| <= pi). */
   bool sum_2pi_shifts{true};
+  /** Beyond the paper: the sign each nonzero bend theta_2, theta_4, theta_6 must have (+1 or -1), or 0
+   *  for both (the paper's enumeration of every branch). */
+  int branch[3]{0, 0, 0};
   /** Limits in the paper's convention. */
   double lo[7]{}, hi[7]{};
   bool omit[7]{};
@@ -29,6 +32,9 @@ struct GResult {
   int accepted{0};
   int slsqp_calls{0};  ///< coupled problems solved
   int slsqp_runs{0};   ///< of which by NLopt's SLSQP
+  /** Errors of Eq. (40) of the chosen candidate against T_des (PaperForwardKinematics). */
+  double position_error{0.0};
+  double rotation_error{0.0};
 };
 
 /** Fills the limits of `p` from the model (paper convention) and `omit` from the options. */

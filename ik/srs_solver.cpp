@@ -41,7 +41,25 @@ Vec3 SwivelReference(const Vec3& u) {
   return ref.normalized();
 }
 
+// g's parameters for the solver's options and limits at stopping tolerance eps_tol.
+internal::GParams GParamsFor(const SrsSolverOptions& o, const PaperJointLimits& limits, double epsilon_tol) {
+  internal::GParams gp;
+  gp.eps1 = o.eps1;
+  gp.zero_angle_rad = o.zero_angle_rad;
+  gp.epsilon_tol = epsilon_tol;
+  gp.sum_2pi_shifts = o.coupled_sum_2pi_shifts;
+  internal::SetGLimits(limits, &gp);
+  for (int i = 0; i < 7; ++i) gp.omit[i] = o.omit_from_distance[static_cast<std::size_t>(i)];
+  return gp;
+}
+
 }  // namespace
+
+std::string to_string(const SrsBranch& branch) {
+  std::string out = "(";
+  for (int i = 0; i < 3; ++i) out += std::string(i ? ", " : "") + (branch.sign[static_cast<std::size_t>(i)] > 0 ? "+" : "-");
+  return out + ")";
+}
 
 SrsSolver::SrsSolver(const RobotModel& model, SrsSolverOptions options)
     : model_(model), options_(std::move(options)), srs_(ExtractSrsStructure(model, options_.structure_tolerance_m)) {
@@ -153,6 +171,84 @@ void SrsSolver::SolveFrom(const SrsInitialState& start, const Eigen::Isometry3d&
   SolveStarts(&s, 1, X_BT, theta_init, options, workspace, result);
 }
 
+std::optional<SrsBranch> SrsSolver::BranchOf(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const Vec7 theta = srs_.ToPaper(q);
+  SrsBranch b;
+  for (int i = 0; i < 3; ++i) {
+    const double bend = theta[2 * i + 1];
+    if (!(std::abs(bend) > options_.zero_angle_rad)) return std::nullopt;
+    b.sign[static_cast<std::size_t>(i)] = bend > 0 ? 1 : -1;
+  }
+  return b;
+}
+
+void SrsSolver::SolveOnBranch(const Eigen::Isometry3d& X_BT, double swivel_rad, const SrsBranch& branch,
+                              const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
+                              IkWorkspace& workspace, IkResult* result) const {
+  const auto start = std::chrono::steady_clock::now();
+  auto& ws = static_cast<SrsWorkspace&>(workspace);
+  ws.stats = SrsSolveStats{};
+  auto finish = [&]() {
+    result->solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  if (!ValidateIkInput(model_, X_BT, theta_init, result)) {
+    finish();
+    return;
+  }
+  const Eigen::Isometry3d X_C7 = X_CB_ * X_BT * X_T7_;
+  const Mat3 R_des = X_C7.linear();
+  const Vec3 P_des = X_C7.translation();
+  const Vec3 l4_hat = R_des.col(2);
+  const Vec3 P_nt = P_des - srs_.l4 * l4_hat;  // Eq. (6), first line
+  const Vec3 P2(0, 0, srs_.l1);
+  const Vec3 w = P_nt - P2;
+  const double d = w.norm();
+  const WristRange range = WristDistanceRange(srs_.l2, srs_.l3, limits_.bend_max[1]);
+  IkStatus status = IkStatus::kNoCandidateInLimits;
+  const char* reason = "g finds no joint angles inside the limits on this branch at this swivel";
+  internal::GResult g;
+  Vec3 P3 = P2, P4 = P_nt;
+  if (!(d >= range.min_m && d <= range.max_m) || d < 1e-9) {
+    status = IkStatus::kOutOfReach;
+    reason = "the wrist target is outside the reach of the shoulder-elbow-wrist triangle";
+  } else {
+    // The elbow circle (law of cosines) and the point at swivel_rad on it, as InitialStateFromSwivel.
+    const Vec3 u = w / d;
+    const double a = (srs_.l2 * srs_.l2 - srs_.l3 * srs_.l3 + d * d) / (2 * d);
+    const double r = std::sqrt(std::max(0.0, srs_.l2 * srs_.l2 - a * a));
+    const Vec3 ref = SwivelReference(u);
+    P3 = P2 + a * u + r * (std::cos(swivel_rad) * ref + std::sin(swivel_rad) * u.cross(ref));
+    internal::GParams gp = GParamsFor(options_, limits_, options.position_tolerance_m);
+    for (int i = 0; i < 3; ++i) gp.branch[i] = branch.sign[static_cast<std::size_t>(i)];
+    g = internal::MapG(srs_, gp, P3, P4, R_des, P_des, srs_.ToPaper(theta_init), nullptr, ws.candidates,
+                       kMaxCandidates);
+    ws.stats.g_case = g.case_number;
+    ws.stats.candidates = g.candidates;
+    ws.stats.accepted = g.accepted;
+    if (g.found) {
+      status = IkStatus::kSolved;
+      reason = "";
+    }
+  }
+  ws.P_B[0] = srs_.X_BC * Vec3::Zero();
+  ws.P_B[1] = srs_.X_BC * P2;
+  ws.P_B[2] = srs_.X_BC * P3;
+  ws.P_B[3] = srs_.X_BC * P4;
+  ws.P_B[4] = srs_.X_BC * Vec3(P4 + srs_.l4 * l4_hat);
+  result->status = status;
+  result->reason = reason;
+  result->iterations = 0;
+  if (status == IkStatus::kSolved) {
+    result->q = srs_.FromPaper(g.theta);
+    result->position_error_m = g.position_error;
+    result->rotation_error_rad = g.rotation_error;
+  } else {
+    result->q = theta_init;
+    FillPoseError(model_, X_BT, result);
+  }
+  finish();
+}
+
 void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isometry3d& X_BT,
                             const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
                             IkWorkspace& workspace, IkResult* result) const {
@@ -185,13 +281,7 @@ void SrsSolver::SolveStarts(const Start* starts, int n_starts, const Eigen::Isom
   hp.max_iterations = options.max_iterations.value_or(
       options_.max_iterations.value_or(internal::DefaultHIterationCap(srs_.l2, srs_.l3, hp.epsilon_tol)));
   for (int b = 0; b < 3; ++b) hp.bend_max[b] = limits_.bend_max[static_cast<std::size_t>(b)];
-  internal::GParams gp;
-  gp.eps1 = options_.eps1;
-  gp.zero_angle_rad = options_.zero_angle_rad;
-  gp.epsilon_tol = hp.epsilon_tol;
-  gp.sum_2pi_shifts = options_.coupled_sum_2pi_shifts;
-  internal::SetGLimits(limits_, &gp);
-  for (int i = 0; i < 7; ++i) gp.omit[i] = options_.omit_from_distance[static_cast<std::size_t>(i)];
+  const internal::GParams gp = GParamsFor(options_, limits_, hp.epsilon_tol);
   internal::CoupledSumSlsqp* slsqp = options_.closed_form_degenerate ? nullptr : &ws.slsqp;
   const Vec7 theta_init_paper = srs_.ToPaper(theta_init);
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ik/ik_solver.h"
@@ -62,6 +63,16 @@ struct SrsInitialState {
   Eigen::Vector3d wrist_B{Eigen::Vector3d::Zero()};
 };
 
+/** One branch of an SRS arm: the signs of the bends theta_2, theta_4, theta_6 in the paper's convention
+ *  (shoulder, elbow, wrist), each +1 or -1. */
+struct SrsBranch {
+  std::array<int, 3> sign{{1, 1, 1}};
+  bool operator==(const SrsBranch& o) const { return sign == o.sign; }
+  bool operator!=(const SrsBranch& o) const { return sign != o.sign; }
+};
+/** "(+, -, +)": the signs of theta_2, theta_4, theta_6. */
+std::string to_string(const SrsBranch& branch);
+
 /** Counters of the last solve, for profiling (where the time goes). */
 struct SrsSolveStats {
   int h_iterations{0};     ///< iterations of Eqs. (6)-(7)
@@ -102,6 +113,27 @@ class SrsSolver final : public IkSolver {
   void SolveFrom(const SrsInitialState& start, const Eigen::Isometry3d& X_BT,
                  const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
                  IkWorkspace& workspace, IkResult* result) const;
+
+  /**
+   * Beyond the paper: one bounded IK step on one branch at a given swivel, for planning in the SRS chart.
+   * The wrist point comes from X_BT (Eq. 6, first line), the elbow lies on its circle at `swivel_rad` (as
+   * SwivelAngle measures it; the point InitialStateFromSwivel gives, which is h's limit point when no
+   * joint limit acts), and g (Eqs. 11-41) tries only the signs of `branch`, so C_1-7 holds one candidate
+   * per 2 pi shift of a roll joint; Theta_init picks among those (Eq. 41). No iteration: the cost is
+   * bounded (a few microseconds). Status kOutOfReach when the wrist point lies outside the triangle's
+   * range (or on the shoulder, where the swivel is undefined); kNoCandidateInLimits when the branch's
+   * answer is outside the limits (a bend of the wrong sign or beyond its limit, a roll joint beyond
+   * its). The errors of a solved result are those g accepted its candidate with (the paper's FK of the
+   * SRS structure, which matches the URDF's to SrsSolverOptions::structure_tolerance_m; one FK less per
+   * call). Allocation-free once result->q has 7 entries.
+   */
+  void SolveOnBranch(const Eigen::Isometry3d& X_BT, double swivel_rad, const SrsBranch& branch,
+                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
+                     IkWorkspace& workspace, IkResult* result) const;
+
+  /** The branch of q (URDF convention), or nullopt when a bend theta_2, theta_4 or theta_6 is within
+   *  SrsSolverOptions::zero_angle_rad of zero (on the boundary between two branches). */
+  std::optional<SrsBranch> BranchOf(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
   /** h's initial state of q0 (URDF convention): its elbow and wrist by FK. Allocation-free. */
   SrsInitialState InitialStateFromJoints(const Eigen::Ref<const Eigen::VectorXd>& q0) const;
