@@ -692,13 +692,13 @@ const Section<PlanBuild>& PlanSection() {
          if (auto bad = planner::ValidateToolConstraint(b->task.request.constraint)) c.doc.Fail(f, *bad);
        },
        "a map with axis, orientation, plane or line"},
-      {"planner", R{}.planner, "OMPL planner: RRTConnect, BiTRRT, KPIECE1, PRM",
+      {"planner", R{}.planner, "OMPL planner: RRTConnect, BiTRRT, KPIECE1, PRM, or AITstar (asymptotically optimal)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          b->task.request.planner = internal::Choice(c.doc, n, f, planner::ConstrainedPlannerNames());
        }},
       {"projections", "[srs, newton]",
        "the runs, one per projection: srs (the SRS IK), newton (OMPL's at its 1e-4), newton_tight (at `tolerance`), "
-       "atlas, tangent_bundle",
+       "atlas, tangent_bundle, srs_chart (planning in the SRS chart: free task coordinates and swivel)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          if (!n.IsSequence() || n.size() == 0) c.doc.Fail(f, "expected a non-empty list of projections, got " + internal::Describe(n));
          b->task.projections.clear();
@@ -737,6 +737,22 @@ const Section<PlanBuild>& PlanSection() {
            if (!(r.max_B[i] > r.min_B[i])) c.doc.Fail(Join(f, "max_m"), "expected every coordinate above min_m's");
          }
          b->task.request.sample_region = r;
+       }},
+      {"motion_step_rad", Num(R{}.motion_step_rad),
+       "largest joint change between two checked states of a motion, in every space, and between neighbours of "
+       "the reported path",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+         b->task.request.motion_step_rad = internal::Positive(c.doc, n, f);
+       }},
+      {"chart_length_weight_rad_per_m", Num(R{}.chart.length_weight_rad_per_m),
+       "srs_chart: weight of a metre of tool travel against a radian in the chart's distance",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+         b->task.request.chart.length_weight_rad_per_m = internal::Positive(c.doc, n, f);
+       }},
+      {"chart_relax_passes", Int(R{}.chart.relax_passes),
+       "srs_chart: relaxation passes over the simplified solution's waypoints (0 = none)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+         b->task.request.chart.relax_passes = static_cast<int>(internal::Integer(c.doc, n, f, 0, 1000));
        }},
       {"simplify", YesNo(R{}.simplify), "simplify the solution on the constrained space before interpolating it",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {

@@ -129,7 +129,7 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerRunsOnTheFreeCase) {
   const bench::PlanCase free_case = bench::WallCase(Iiwa(), false);
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   for (Projection p : AllProjections()) {
-    for (const std::string& name : ConstrainedPlannerNames()) {
+    for (const std::string& name : FeasibilityPlannerNames()) {
       PlanRequest r;
       r.constraint = free_case.constraint;
       r.start = free_case.start;

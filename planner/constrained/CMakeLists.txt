@@ -6,6 +6,9 @@ add_library(srsplan_constrained
   tool_constraint.cpp
   srs_projection.cpp
   constrained_planner.cpp
+  plan_path_check.cpp
+  srs_chart.cpp
+  srs_chart_space.cpp
   plan_task.cpp
 )
 add_library(srsplan::constrained ALIAS srsplan_constrained)

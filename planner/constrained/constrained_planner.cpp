@@ -17,21 +17,28 @@
 #include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/Console.h>
+#include <ompl/config.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include "planner/constrained/constrained_planner_internal.h"
+#include "planner/constrained/plan_path_check.h"
 
 namespace srsplan::planner {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+using internal::Clock;
+using internal::Seconds;
+using internal::Validity;
+
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 struct ProjectionTable {
   Projection projection;
@@ -43,6 +50,7 @@ constexpr ProjectionTable kProjections[] = {
     {Projection::kNewtonTight, "newton_tight"},
     {Projection::kAtlas, "atlas"},
     {Projection::kTangentBundle, "tangent_bundle"},
+    {Projection::kSrsChart, "srs_chart"},
 };
 
 Eigen::Map<Eigen::VectorXd>& Vec(ob::State* s) { return *s->as<ob::ConstrainedStateSpace::StateType>(); }
@@ -96,14 +104,16 @@ class OmplToolConstraint : public ob::Constraint {
 class SrsStateSampler : public ob::StateSampler {
  public:
   SrsStateSampler(const ob::StateSpace* space, const SrsProjection& projection, const ToolRegion& region,
-                  const Eigen::VectorXd& fallback, ProjectionStats* stats)
-      : ob::StateSampler(space), projection_(projection), region_(region), stats_(stats),
+                  const std::optional<SrsSampleBias>& bias, const Eigen::VectorXd& fallback, ProjectionStats* stats)
+      : ob::StateSampler(space), projection_(projection), region_(region), bias_(bias), stats_(stats),
         gen_(static_cast<std::uint64_t>(rng_.uniformInt(1, INT_MAX))), ws_(projection.MakeWorkspace()),
         q_(fallback), last_(fallback) {}
 
   void sampleUniform(ob::State* state) override {
     int attempts = 0;
-    if (projection_.Sample(region_, gen_, q_, ws_, &attempts)) last_ = q_;
+    const bool ok = bias_ ? projection_.SampleOnBranch(region_, *bias_, gen_, q_, ws_, &attempts)
+                          : projection_.Sample(region_, gen_, q_, ws_, &attempts);
+    if (ok) last_ = q_;
     ++stats_->samples;
     stats_->sample_attempts += attempts;
     Values(state) = last_;
@@ -141,6 +151,7 @@ class SrsStateSampler : public ob::StateSampler {
 
   const SrsProjection& projection_;
   ToolRegion region_;
+  std::optional<SrsSampleBias> bias_;
   ProjectionStats* stats_;
   std::mt19937_64 gen_;
   SrsProjection::Workspace ws_;
@@ -166,26 +177,6 @@ class SrsProjectedStateSpace : public ob::ProjectedStateSpace {
   }
 };
 
-struct Validity {
-  const RobotModel& model;
-  const CollisionWorld* world;
-  double margin;
-  std::unique_ptr<CollisionWorld::Workspace> ws;
-  ClearanceResult result;
-
-  Validity(const RobotModel& m, const CollisionWorld* w, double margin_m)
-      : model(m), world(w), margin(margin_m), ws(w ? w->MakeWorkspace() : nullptr) {}
-
-  // Fills result (when there is a world) and says whether q is valid.
-  bool Check(const Eigen::Ref<const Eigen::VectorXd>& q) {
-    if (!q.allFinite() || !model.WithinLimits(q)) return false;
-    if (!world) return true;
-    world->Evaluate(q, *ws, &result);
-    if (result.status != ClearanceStatus::kOk || result.collision) return false;
-    return !(margin > 0.0) || result.min_clearance_m > margin;
-  }
-};
-
 class OmplValidityChecker : public ob::StateValidityChecker {
  public:
   OmplValidityChecker(const ob::SpaceInformationPtr& si, Validity* validity)
@@ -196,27 +187,32 @@ class OmplValidityChecker : public ob::StateValidityChecker {
   Validity* validity_;
 };
 
+}  // namespace
+
+namespace internal {
+
 ob::PlannerPtr MakePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
   if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
   if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
   if (name == "PRM") return std::make_shared<og::PRM>(si);
+  if (name == "AITstar") return std::make_shared<og::AITstar>(si);
   return nullptr;
 }
 
-double WrapAngle(double a) { return std::remainder(a, 2.0 * M_PI); }
+ob::PlannerTerminationCondition MakeTermination(const PlanRequest& request) {
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.time_limit_s);
+  if (request.max_iterations) {
+    auto count = std::make_shared<long>(0);
+    const long cap = *request.max_iterations;
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([count, cap] {
+                                              return ++*count > cap;
+                                            }));
+  }
+  return ptc;
+}
 
-// OMPL's console quiet for the duration of a plan (setSeed reports an error on every reseed).
-class QuietOmpl {
- public:
-  QuietOmpl() : level_(ompl::msg::getLogLevel()) { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
-  ~QuietOmpl() { ompl::msg::setLogLevel(level_); }
-
- private:
-  ompl::msg::LogLevel level_;
-};
-
-}  // namespace
+}  // namespace internal
 
 const char* to_string(Projection projection) {
   for (const auto& p : kProjections) {
@@ -241,12 +237,48 @@ const std::vector<Projection>& AllProjections() {
   return all;
 }
 
-const std::vector<std::string>& ConstrainedPlannerNames() {
+const std::vector<std::string>& FeasibilityPlannerNames() {
   static const std::vector<std::string> names = {"RRTConnect", "BiTRRT", "KPIECE1", "PRM"};
   return names;
 }
 
+const std::vector<std::string>& OptimalPlannerNames() {
+  static const std::vector<std::string> names = {"AITstar"};
+  return names;
+}
+
+const std::vector<std::string>& ConstrainedPlannerNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v = FeasibilityPlannerNames();
+    v.insert(v.end(), OptimalPlannerNames().begin(), OptimalPlannerNames().end());
+    return v;
+  }();
+  return names;
+}
+
+bool IsOptimalPlanner(const std::string& name) {
+  return std::find(OptimalPlannerNames().begin(), OptimalPlannerNames().end(), name) != OptimalPlannerNames().end();
+}
+
 double OmplDefaultProjectionTolerance() { return ompl::magic::CONSTRAINT_PROJECTION_TOLERANCE; }
+
+std::string OmplVersion() {
+  return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+         std::to_string(OMPL_PATCH_VERSION);
+}
+
+const std::vector<std::string>& OmplPlannerStatusNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (int i = 0; i < ob::PlannerStatus::TYPE_COUNT; ++i) {
+      v.push_back(ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(i)).asString());
+    }
+    return v;
+  }();
+  return names;
+}
+
+double OmplDefaultConstrainedDelta() { return ompl::magic::CONSTRAINED_STATE_SPACE_DELTA; }
 
 const char* to_string(PlanStatus status) {
   switch (status) {
@@ -271,6 +303,59 @@ bool ConstrainedPlanner::IsValid(const Eigen::Ref<const Eigen::VectorXd>& q, dou
   return v.Check(q);
 }
 
+namespace {
+
+// The path's figures and its re-check (CheckPlanPath) into out; the status solved or invalid_path.
+void CheckAndMeasure(const RobotModel& model, const CollisionWorld* world, const ToolConstraintFunction& f,
+                     const PlanRequest& request, double tolerance, PlanResult* out) {
+  PlanPathCheckOptions o;
+  o.tolerance = tolerance;
+  o.motion_step_rad = request.motion_step_rad;
+  o.clearance_margin_m = request.clearance_margin_m;
+  const PlanPathCheck check = CheckPlanPath(f, world, out->path, o);
+  out->max_violation = check.max_violation;
+  out->max_segment_violation = check.max_segment_violation;
+  out->min_clearance_m = check.min_clearance_m;
+  out->max_joint_step_rad = check.max_joint_step_rad;
+  SrsSolver swivel(model);
+  double previous_swivel = 0.0;
+  Eigen::Vector3d previous_tool = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < out->path.size(); ++i) {
+    const Eigen::VectorXd& q = out->path[i];
+    const double s = swivel.SwivelAngle(q);
+    const Eigen::Vector3d p = f.ToolPose(q).translation();
+    if (i > 0) {
+      out->joint_length_rad += (q - out->path[i - 1]).norm();
+      out->tool_length_m += (p - previous_tool).norm();
+      out->elbow_travel_rad += std::abs(WrapAngle(s - previous_swivel));
+    }
+    previous_swivel = s;
+    previous_tool = p;
+  }
+  if (!check.valid) {
+    out->status = PlanStatus::kInvalidPath;
+    out->message = "the reported path fails the re-check at " + check.failure;
+    return;
+  }
+  out->status = PlanStatus::kSolved;
+}
+
+}  // namespace
+
+PlanResult ConstrainedPlanner::CheckPath(const PlanRequest& request, std::vector<Eigen::VectorXd> path) const {
+  PlanResult out;
+  if (auto bad = ValidateToolConstraint(request.constraint)) {
+    out.message = *bad;
+    return out;
+  }
+  const ToolConstraintFunction f(model_, request.constraint);
+  const double tolerance =
+      request.projection == Projection::kNewton ? OmplDefaultProjectionTolerance() : request.constraint.tolerance;
+  out.path = std::move(path);
+  CheckAndMeasure(model_, world_, f, request, tolerance, &out);
+  return out;
+}
+
 PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   const auto t_begin = Clock::now();
   PlanResult out;
@@ -286,6 +371,10 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   if (std::find(ConstrainedPlannerNames().begin(), ConstrainedPlannerNames().end(), request.planner) ==
       ConstrainedPlannerNames().end()) {
     out.message = "planner: unknown planner '" + request.planner + "'";
+    return out;
+  }
+  if (!(request.motion_step_rad > 0.0) || !std::isfinite(request.motion_step_rad)) {
+    out.message = "motion_step_rad: expected a positive number";
     return out;
   }
   // OMPL 1.5.2: when a TangentBundle geodesic fails, BiTRRT's connectTrees extends by zero-length motions
@@ -316,13 +405,24 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   };
   if (!check_end(request.start, "start", PlanStatus::kInvalidStart)) return out;
   if (!check_end(request.goal, "goal", PlanStatus::kInvalidGoal)) return out;
+  const double ompl_tolerance = request.projection == Projection::kNewton ? OmplDefaultProjectionTolerance() : tolerance;
 
-  const QuietOmpl quiet;
+  if (request.projection == Projection::kSrsChart) {
+    const bool have_path = internal::PlanInChart(model_, f, validity, request, &out);
+    if (have_path) {
+      const auto t_check = Clock::now();
+      CheckAndMeasure(model_, world_, f, request, ompl_tolerance, &out);
+      out.timings.interpolate_s = Seconds(t_check, Clock::now());
+    }
+    out.timings.total_s = Seconds(t_begin, Clock::now());
+    return out;
+  }
+
+  const internal::QuietOmpl quiet;
   ompl::RNG::setSeed(request.seed == 0 ? 1u : request.seed);
 
   std::unique_ptr<SrsProjection> srs;
   if (request.projection == Projection::kSrs) srs = std::make_unique<SrsProjection>(model_, f, request.srs);
-  const double ompl_tolerance = request.projection == Projection::kNewton ? OmplDefaultProjectionTolerance() : tolerance;
   auto constraint = std::make_shared<OmplToolConstraint>(f, srs.get(), ompl_tolerance, &out.projection,
                                                          request.max_timed_calls);
 
@@ -355,14 +455,27 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
       css = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
       si = std::make_shared<ob::TangentBundleSpaceInformation>(css);
       break;
+    case Projection::kSrsChart:
+      break;  // planned above
   }
+  // Every space checks its motions at the request's step (a geodesic step is at most delta in the
+  // Euclidean norm, so at most delta on every joint).
+  css->setDelta(request.motion_step_rad);
   if (srs) {
     const ToolRegion region = request.sample_region.value_or(srs->DefaultRegion());
     const SrsProjection* p = srs.get();
     ProjectionStats* stats = &out.projection;
     const Eigen::VectorXd fallback = request.start;
-    ambient->setStateSamplerAllocator([p, region, fallback, stats](const ob::StateSpace* space) -> ob::StateSamplerPtr {
-      return std::make_shared<SrsStateSampler>(space, *p, region, fallback, stats);
+    // The sampler draws on the start's branch, swivels around the start's and the goal's.
+    std::optional<SrsSampleBias> bias;
+    if (const auto branch = srs->solver().BranchOf(request.start)) {
+      const double s0 = srs->solver().SwivelAngle(request.start);
+      const double d = WrapAngle(srs->solver().SwivelAngle(request.goal) - s0);
+      bias = SrsSampleBias{*branch, s0 + 0.5 * d, 0.5 * std::abs(d) + request.srs_sample_swivel_margin_rad,
+                           request.start};
+    }
+    ambient->setStateSamplerAllocator([p, region, bias, fallback, stats](const ob::StateSpace* space) -> ob::StateSamplerPtr {
+      return std::make_shared<SrsStateSampler>(space, *p, region, bias, fallback, stats);
     });
   }
 
@@ -377,11 +490,12 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
     atlas->anchorChart(goal.get());
   }
   ss.setStartAndGoalStates(start, goal);
-  ob::PlannerPtr planner = MakePlanner(request.planner, si);
-  if (request.planner == "PRM") {
-    // PRM keeps growing its roadmap until the objective is met: any path meets an infinite threshold.
+  ob::PlannerPtr planner = internal::MakePlanner(request.planner, si);
+  if (request.planner == "PRM" || IsOptimalPlanner(request.planner)) {
+    // Joint-space length (the ambient distance). PRM keeps growing its roadmap until the objective is met:
+    // any path meets an infinite threshold.
     auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+    if (request.planner == "PRM") objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
     ss.setOptimizationObjective(objective);
   }
   ss.setPlanner(planner);
@@ -389,20 +503,15 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   const auto t_setup = Clock::now();
   out.timings.setup_s = Seconds(t_begin, t_setup);
 
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.time_limit_s);
-  if (request.max_iterations) {
-    auto count = std::make_shared<long>(0);
-    const long cap = *request.max_iterations;
-    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([count, cap] {
-                                              return ++*count > cap;
-                                            }));
-  }
-  const ob::PlannerStatus status = ss.solve(ptc);
+  const ob::PlannerStatus status = ss.solve(internal::MakeTermination(request));
   const auto t_plan = Clock::now();
   out.timings.planning_s = Seconds(t_setup, t_plan);
+  out.ompl_status = static_cast<int>(ob::PlannerStatus::StatusType(status));
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
     out.status = PlanStatus::kNotSolved;
     out.message = std::string("the planner ended with ") + status.asString();
+    out.projection.checked_states = validity.checks;
+  out.projection.collision_queries = validity.queries;
     out.timings.total_s = Seconds(t_begin, Clock::now());
     return out;
   }
@@ -416,51 +525,30 @@ PlanResult ConstrainedPlanner::Plan(const PlanRequest& request) const {
   out.simplified_states = static_cast<int>(path.getStateCount());
   const auto t_simplify = Clock::now();
   out.timings.simplify_s = Seconds(t_plan, t_simplify);
+  out.projection.checked_states = validity.checks;
+  out.projection.collision_queries = validity.queries;
 
-  path.interpolate();
-  out.path.reserve(path.getStateCount());
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) out.path.emplace_back(Vec(path.getState(i)));
-
-  // Re-check every interpolated state: validity, |F| and clearance; and the path's figures.
-  SrsSolver swivel(model_);
-  out.min_clearance_m = std::numeric_limits<double>::infinity();
-  bool all_valid = true;
-  std::string first_bad;
-  double previous_swivel = 0.0;
-  Eigen::Vector3d previous_tool = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < out.path.size(); ++i) {
-    const Eigen::VectorXd& q = out.path[i];
-    const double v = f.Violation(q);
-    out.max_violation = std::max(out.max_violation, v);
-    const bool valid = validity.Check(q);
-    if (world_ && validity.result.status == ClearanceStatus::kOk) {
-      out.min_clearance_m = std::min(out.min_clearance_m, validity.result.min_clearance_m);
+  // The reported path: each motion's discrete geodesic, traced at delta / lambda so that no step exceeds
+  // the motion step (a geodesic step may reach lambda delta); a motion whose geodesic fails keeps its two
+  // ends, and the re-check below reports it.
+  css->setDelta(request.motion_step_rad / css->getLambda());
+  out.path.push_back(Vec(path.getState(0)));
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    std::vector<ob::State*> geodesic;
+    css->discreteGeodesic(path.getState(i), path.getState(i + 1), true, &geodesic);
+    for (std::size_t k = 1; k < geodesic.size(); ++k) {
+      // TangentBundle's geodesic walks its charts' tangent spaces and leaves the manifold by up to its
+      // epsilon: each state projected as its own interpolation does (one that fails stays, and fails the check).
+      if (request.projection == Projection::kTangentBundle) css->as<ob::TangentBundleStateSpace>()->project(geodesic[k]);
+      out.path.emplace_back(Vec(geodesic[k]));
     }
-    if ((!valid || !(v <= ompl_tolerance)) && all_valid) {
-      all_valid = false;
-      first_bad = "state " + std::to_string(i) + (valid ? ": |F| = " + std::to_string(v) : std::string(": not valid"));
-    }
-    const double s = swivel.SwivelAngle(q);
-    const Eigen::Vector3d p = f.ToolPose(q).translation();
-    if (i > 0) {
-      const Eigen::VectorXd dq = q - out.path[i - 1];
-      out.joint_length_rad += dq.norm();
-      out.max_joint_step_rad = std::max(out.max_joint_step_rad, dq.cwiseAbs().maxCoeff());
-      out.tool_length_m += (p - previous_tool).norm();
-      out.elbow_travel_rad += std::abs(WrapAngle(s - previous_swivel));
-    }
-    previous_swivel = s;
-    previous_tool = p;
+    for (ob::State* g : geodesic) css->freeState(g);
+    out.path.emplace_back(Vec(path.getState(i + 1)));
   }
+  CheckAndMeasure(model_, world_, f, request, ompl_tolerance, &out);
   const auto t_end = Clock::now();
   out.timings.interpolate_s = Seconds(t_simplify, t_end);
   out.timings.total_s = Seconds(t_begin, t_end);
-  if (!all_valid) {
-    out.status = PlanStatus::kInvalidPath;
-    out.message = "the interpolated path fails the re-check at " + first_bad;
-    return out;
-  }
-  out.status = PlanStatus::kSolved;
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "ik/robot_model.h"
+#include "planner/constrained/srs_chart.h"
 #include "planner/constrained/srs_projection.h"
 #include "planner/constrained/tool_constraint.h"
 #include "scene/collision_world.h"
@@ -21,15 +22,31 @@ enum class Projection {
   kNewtonTight,    ///< the same at the constraint's tolerance
   kAtlas,          ///< AtlasStateSpace, OMPL's defaults
   kTangentBundle,  ///< TangentBundleStateSpace, OMPL's defaults
+  kSrsChart,       ///< planning in the SRS chart (SrsChart): free task coordinates and swivel, joints by the SRS IK
 };
-/** "srs", "newton", "newton_tight", "atlas", "tangent_bundle". */
+/** "srs", "newton", "newton_tight", "atlas", "tangent_bundle", "srs_chart". */
 const char* to_string(Projection projection);
 std::optional<Projection> ParseProjection(const std::string& name);
 /** Every projection, in the order above. */
 const std::vector<Projection>& AllProjections();
 
-/** The OMPL planners offered, by OMPL's names: "RRTConnect" (the default), "BiTRRT", "KPIECE1", "PRM". */
+/** The OMPL planners offered, by OMPL's names: the feasibility planners, then the optimal one. */
 const std::vector<std::string>& ConstrainedPlannerNames();
+/** "RRTConnect" (the default), "BiTRRT", "KPIECE1", "PRM": stop at the first solution. */
+const std::vector<std::string>& FeasibilityPlannerNames();
+/** "AITstar" (OMPL's AIT*, asymptotically optimal, joint-space path length as the objective): improves
+ *  its solution until the time limit or the iteration cap. */
+const std::vector<std::string>& OptimalPlannerNames();
+bool IsOptimalPlanner(const std::string& name);
+
+/** The linked OMPL's version, "1.5.2". */
+std::string OmplVersion();
+/** The names of OMPL's PlannerStatus values, by value (as ompl::tools::Benchmark logs its enum). */
+const std::vector<std::string>& OmplPlannerStatusNames();
+
+/** OMPL's step of its constrained spaces (ompl::magic::CONSTRAINED_STATE_SPACE_DELTA), the default
+ *  motion step of a plan. */
+double OmplDefaultConstrainedDelta();
 
 /** OMPL's projection-time tolerance (ompl::magic::CONSTRAINT_PROJECTION_TOLERANCE). */
 double OmplDefaultProjectionTolerance();
@@ -55,6 +72,16 @@ struct PlanRequest {
   SrsProjectionOptions srs;
   /** Simplify the solution on the constrained space before interpolating it. */
   bool simplify{true};
+  /** Largest joint change between two checked states of a motion (rad, every joint): the resolution
+   *  of every space's motion checks (OMPL's constrained spaces take it as their delta, so their steps
+   *  are at most this in the Euclidean norm), and of the reported path: consecutive states are at most
+   *  this apart on every joint. Default: OMPL's delta 0.05. */
+  double motion_step_rad{0.05};
+  /** The srs_chart space. */
+  SrsChartOptions chart;
+  /** The srs projection's sampler: swivels drawn within this of the interval between the start's and
+   *  the goal's swivel (rad). */
+  double srs_sample_swivel_margin_rad{0.5};
   /** Projection call timings kept per run for percentiles (the first this many calls). */
   int max_timed_calls{200000};
 };
@@ -62,7 +89,7 @@ struct PlanRequest {
 enum class PlanStatus {
   kSolved,        ///< an exact solution, re-checked at every interpolated state
   kNotSolved,     ///< the termination condition ended the search without a solution (or only an approximate one)
-  kInvalidPath,   ///< a solution was found but an interpolated state failed the re-check (collision or |F|)
+  kInvalidPath,   ///< a solution was found but the reported path failed the re-check (CheckPlanPath)
   kInvalidStart,  ///< the start violates the constraint, the limits or is in collision
   kInvalidGoal,   ///< the same for the goal
   kInvalidInput,  ///< bad sizes, an unknown planner, a constraint ValidateToolConstraint rejects
@@ -90,11 +117,18 @@ struct ProjectionStats {
   /** Samples drawn by the SRS sampler and the IK draws they took. */
   long samples{0};
   long sample_attempts{0};
+  /** States checked for validity (joint limits, collision, clearance) while planning and simplifying:
+   *  the cost of a plan. */
+  long checked_states{0};
+  /** Of those, the states whose collision was queried (the others were certified collision-free by the
+   *  clearance of the last query, Validity in constrained_planner_internal.h). */
+  long collision_queries{0};
 };
 
 struct PlanResult {
   PlanStatus status{PlanStatus::kInvalidInput};
-  /** One-line reason for a status other than kSolved. */
+  /** One-line reason for a status other than kSolved, or a note on a solved plan (srs_chart: the goal
+   *  solved again on the start's branch). */
   std::string message;
   /** The interpolated path (URDF joints, rad), start first; empty when not solved. */
   std::vector<Eigen::VectorXd> path;
@@ -105,11 +139,15 @@ struct PlanResult {
   double max_violation{0.0};
   double min_clearance_m{0.0};
   double max_joint_step_rad{0.0};
+  /** The largest ||F|| at the midpoint of a straight joint segment between neighbours. */
+  double max_segment_violation{0.0};
   /** Path lengths: joint space (rad, Euclidean), tool point (m), and the elbow's swivel travel (rad,
    *  sum of |change| of SrsSolver::SwivelAngle). */
   double joint_length_rad{0.0};
   double tool_length_m{0.0};
   double elbow_travel_rad{0.0};
+  /** The OMPL planner's own status (a value of OmplPlannerStatusNames; 0 when no planner ran). */
+  int ompl_status{0};
   /** States of the planner's raw solution and after simplification. */
   int raw_states{0};
   int simplified_states{0};
@@ -131,6 +169,12 @@ class ConstrainedPlanner {
   ConstrainedPlanner(const RobotModel& model, const CollisionWorld* world);
 
   PlanResult Plan(const PlanRequest& request) const;
+
+  /** Re-checks `path` as Plan() checks the path it reports, with this planner's world and the request's
+   *  tolerance (OMPL's for newton), motion step and clearance margin (CheckPlanPath), and measures it:
+   *  status kSolved, or kInvalidPath with the first failure in the message (kInvalidInput for a
+   *  constraint ValidateToolConstraint rejects). */
+  PlanResult CheckPath(const PlanRequest& request, std::vector<Eigen::VectorXd> path) const;
 
   /** Joint limits, collision and clearance at q (the validity used in planning). */
   bool IsValid(const Eigen::Ref<const Eigen::VectorXd>& q, double clearance_margin_m) const;

@@ -85,6 +85,24 @@ bool SrsProjection::Sample(const ToolRegion& region, std::mt19937_64& rng, Eigen
   return false;
 }
 
+bool SrsProjection::SampleOnBranch(const ToolRegion& region, const SrsSampleBias& bias, std::mt19937_64& rng,
+                                   Eigen::Ref<Eigen::VectorXd> q, Workspace& workspace, int* attempts) const {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int k = 1; k <= options_.max_sample_attempts; ++k) {
+    const Eigen::Isometry3d X_BE = constraint_.SamplePose(region, rng);
+    const double swivel = bias.swivel_centre_rad + bias.swivel_half_width_rad * unit(rng);
+    solver_.SolveOnBranch(X_BE * X_ET_, swivel, bias.branch, bias.theta_init, ik_options_, *workspace.ik,
+                          &workspace.result);
+    if (workspace.result.solved() && model_.WithinLimits(workspace.result.q)) {
+      q = workspace.result.q;
+      if (attempts) *attempts = k;
+      return true;
+    }
+  }
+  if (attempts) *attempts = options_.max_sample_attempts;
+  return false;
+}
+
 ToolRegion SrsProjection::DefaultRegion() const {
   const SrsStructure& s = solver_.structure();
   const Eigen::Vector3d shoulder = s.X_BC * Eigen::Vector3d(0, 0, s.l1);

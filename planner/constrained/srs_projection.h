@@ -34,6 +34,15 @@ enum class ProjectionStatus {
 };
 const char* to_string(ProjectionStatus status);
 
+/** Where SrsProjection::SampleOnBranch draws: one branch, swivels uniform in centre +- half_width (rad),
+ *  theta_init for the roll joints' 2 pi shifts. */
+struct SrsSampleBias {
+  SrsBranch branch;
+  double swivel_centre_rad{0.0};
+  double swivel_half_width_rad{M_PI};
+  Eigen::VectorXd theta_init;
+};
+
 /**
  * The SRS IK as projection and sampling operator of a tool constraint (7-joint SRS arms).
  *
@@ -41,7 +50,8 @@ const char* to_string(ProjectionStatus status);
  * (ToolConstraintFunction::NearestSatisfyingPose), then the SRS IK solves for it starting from x's own
  * elbow swivel (SrsSolver::InitialStateFromSwivel with SwivelAngle(x)) and with theta_init = x, so g picks
  * the candidate on x's branch (paper Eq. 41). Sample: a pose from ToolConstraintFunction::SamplePose, a
- * uniform swivel and a uniform theta_init inside the limits (a random branch), solved the same way.
+ * uniform swivel and a uniform theta_init inside the limits (a random branch), solved the same way;
+ * SampleOnBranch: the same pose on one branch at a swivel from an interval (the planner's sampler).
  * Immutable; allocation-free per call given a workspace.
  */
 class SrsProjection {
@@ -65,6 +75,11 @@ class SrsProjection {
    *  max_sample_attempts unreachable draws (q unchanged). `attempts` (optional) counts the draws. */
   bool Sample(const ToolRegion& region, std::mt19937_64& rng, Eigen::Ref<Eigen::VectorXd> q, Workspace& workspace,
               int* attempts = nullptr) const;
+
+  /** Like Sample, on bias.branch with the swivel drawn from the bias's interval, each pose solved by
+   *  SrsSolver::SolveOnBranch (one bounded IK step). */
+  bool SampleOnBranch(const ToolRegion& region, const SrsSampleBias& bias, std::mt19937_64& rng,
+                      Eigen::Ref<Eigen::VectorXd> q, Workspace& workspace, int* attempts = nullptr) const;
 
   /** Solves the tool pose X_BE with the elbow at swivel_rad and theta_init for the branch; true when
    *  solved inside the limits. */
