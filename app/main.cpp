@@ -82,14 +82,22 @@ int main(int argc, char** argv) {
 
   srsplan::app::BenchPlanArgs bench_plan;
   CLI::App* bench_plan_cmd = bench->add_subcommand(
-      "plan", "Every projection x planner on a plan scenario, N seeded runs each (success, times, |F|)");
+      "plan", "Every space x planner on a plan scenario, N seeded runs each (success, times, length, |F|)");
   bench_plan_cmd->add_option("scenario", bench_plan.scenario, "Scenario file with task kind plan")->required();
   bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->check(CLI::PositiveNumber)->capture_default_str();
   bench_plan_cmd->add_option("--rrtconnect-runs", bench_plan.rrtconnect_runs, "RRTConnect's runs (default: --runs)");
   bench_plan_cmd->add_option("--projections", bench_plan.projections, "Comma-separated projections (default: all)");
-  bench_plan_cmd->add_option("--planners", bench_plan.planners, "Comma-separated OMPL planners (default: all)");
+  bench_plan_cmd->add_option("--planners", bench_plan.planners,
+                             "Comma-separated OMPL planners (default: the feasibility planners; AITstar on request)");
   bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s, "Time limit per run in s (default: the scenario's)");
   bench_plan_cmd->add_option("--json", bench_plan.json_path, "Also write the figures as JSON to this file");
+  bench_plan_cmd->add_option("--optimal-times", bench_plan.optimal_times,
+                             "Comma-separated budgets (s) of the optimal planner, one cell each (default: --time-limit)");
+  bench_plan_cmd->add_option("--out", bench_plan.out,
+                             "Results folder: tables (text, CSV), every run, JSON, OMPL log, box plots");
+  bench_plan_cmd->add_flag("--force", bench_plan.force, "Replace an existing results folder");
+  bench_plan_cmd->add_option("--ompl-log", bench_plan.ompl_log,
+                             "Also write the runs in OMPL's benchmark log format (ompl_benchmark_statistics.py, Planner Arena)");
   bench_plan_cmd->add_flag("--quiet", bench_plan.quiet, "No progress display");
 
   srsplan::app::RunArgs run;

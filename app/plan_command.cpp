@@ -1,6 +1,8 @@
 #include "app/plan_command.h"
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +20,7 @@
 #include "app/run_results.h"
 #include "app/staged_directory.h"
 #include "bench/plan_benchmark.h"
+#include "bench/plan_benchmark_report.h"
 #include "planner/constrained/constrained_planner.h"
 #include "ik/statistics.h"
 #include "scene/collision_world.h"
@@ -313,6 +316,7 @@ int RunBenchPlan(const BenchPlanArgs& args) {
   if (args.rrtconnect_runs > 0) o.rrtconnect_runs = args.rrtconnect_runs;
   o.time_limit_s = args.time_limit_s > 0 ? args.time_limit_s : task.request.time_limit_s;
   o.first_seed = task.request.seed;
+  o.request = task.request;
   for (const auto& name : Split(args.projections)) {
     const auto p = planner::ParseProjection(name);
     if (!p) throw std::invalid_argument("--projections: unknown projection '" + name + "'");
@@ -325,45 +329,77 @@ int RunBenchPlan(const BenchPlanArgs& args) {
     }
     o.planners.push_back(name);
   }
+  for (const auto& item : Split(args.optimal_times)) {
+    double v = 0.0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(item, &used);
+      if (used != item.size()) v = 0.0;
+    } catch (const std::exception&) {
+      v = 0.0;
+    }
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::invalid_argument("--optimal-times: expected positive seconds, got '" + item + "'");
+    }
+    o.optimal_time_limits_s.push_back(v);
+  }
+  // The outputs are checked before the runs: a folder that exists needs --force.
+  std::unique_ptr<StagedDirectory> staged;
+  if (!args.out.empty()) staged = std::make_unique<StagedDirectory>(args.out, args.force);
+
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
   std::printf("bench plan %s: runs %d", s.name.c_str(), o.runs);
   if (o.rrtconnect_runs) std::printf(" (RRTConnect %d)", *o.rrtconnect_runs);
-  std::printf(", time limit %g s, tolerance %g (newton at OMPL's %g), seeds from %u\n", o.time_limit_s,
-              c.constraint.tolerance, planner::OmplDefaultProjectionTolerance(), o.first_seed);
+  std::printf(", time limit %g s, tolerance %g (newton at OMPL's %g), motion step %g rad, seeds from %u\n",
+              o.time_limit_s, c.constraint.tolerance, planner::OmplDefaultProjectionTolerance(),
+              task.request.motion_step_rad, o.first_seed);
+  std::fflush(stdout);
+  const auto wall_start = std::chrono::system_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const auto cells = bench::RunPlanBenchmark(*s.model, w.world.get(), c, o, progress ? &std::cerr : nullptr);
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ostringstream table;
   bench::PrintPlanTable(cells, table);
   std::fputs(table.str().c_str(), stdout);
-  if (!args.json_path.empty()) {
-    nlohmann::json j;
-    j["scenario"] = s.name;
-    j["runs"] = o.runs;
-    j["time_limit_s"] = o.time_limit_s;
-    nlohmann::json arr = nlohmann::json::array();
-    std::map<std::string, std::vector<double>> calls;
-    for (const auto& cell : cells) {
-      std::vector<double> lengths = cell.path_lengths_rad;
-      double mean = 0;
-      for (double t : cell.times_s) mean += t;
-      mean /= std::max<std::size_t>(1, cell.times_s.size());
-      arr.push_back({{"projection", planner::to_string(cell.projection)},
-                     {"planner", cell.planner},
-                     {"runs", cell.runs},
-                     {"success_rate", cell.runs ? static_cast<double>(cell.solved) / cell.runs : 0.0},
-                     {"median_time_s", Quantile(cell.times_s, 0.5)},
-                     {"mean_time_s", mean},
-                     {"median_path_length_rad", lengths.empty() ? nlohmann::json(nullptr) : nlohmann::json(Quantile(lengths, 0.5))},
-                     {"max_violation", cell.max_violation}});
-      auto& v = calls[planner::to_string(cell.projection)];
-      v.insert(v.end(), cell.call_us.begin(), cell.call_us.end());
-    }
-    j["cells"] = arr;
-    nlohmann::json pc = nlohmann::json::object();
-    for (const auto& [name, v] : calls) {
-      if (!v.empty()) pc[name] = {{"median", Quantile(v, 0.5)}, {"p99", Quantile(v, 0.99)}};
-    }
-    j["projection_call_us"] = pc;
-    WriteFileAtomically(args.json_path, j.dump(2) + "\n");
+
+  bench::PlanBenchmarkInfo info;
+  info.experiment = s.name;
+  char host[256] = {0};
+  if (::gethostname(host, sizeof host - 1) == 0) info.host = host;
+  info.cpu = MachineDescription() + ", " + LoadAverage();
+  {
+    const std::time_t t = std::chrono::system_clock::to_time_t(wall_start);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &tm);
+    info.date = buf;
+  }
+  info.first_seed = o.first_seed;
+  info.time_limit_s = o.time_limit_s;
+  info.runs = o.runs;
+  info.total_s = total_s;
+  std::ostringstream setup;
+  setup << "srsplan bench plan " << s.file << " (" << s.name << "): tolerance " << c.constraint.tolerance
+        << ", motion step " << task.request.motion_step_rad << " rad, clearance margin "
+        << task.request.clearance_margin_m << " m, simplify " << (task.request.simplify ? "yes" : "no");
+  info.setup = setup.str();
+  info.ompl_version = planner::OmplVersion();
+
+  if (!args.ompl_log.empty()) WriteFileAtomically(args.ompl_log, bench::OmplBenchmarkLog(cells, info));
+  if (!args.json_path.empty()) WriteFileAtomically(args.json_path, bench::PlanBenchmarkJson(cells, info));
+  if (staged) {
+    const fs::path dir = staged->path();
+    WriteFileAtomically((dir / "table.txt").string(), table.str());
+    WriteFileAtomically((dir / "table.csv").string(), bench::PlanTableCsv(cells));
+    WriteFileAtomically((dir / "plan_runs.csv").string(), bench::PlanRunsCsv(cells));
+    WriteFileAtomically((dir / "bench_plan.json").string(), bench::PlanBenchmarkJson(cells, info));
+    WriteFileAtomically((dir / "ompl_benchmark.log").string(), bench::OmplBenchmarkLog(cells, info));
+    WriteFileAtomically((dir / "plots.gp").string(), bench::PlanBoxPlotScript(s.name));
+    const PlotRun p = RunGnuplot(dir);
+    staged->Commit();
+    std::printf("results: %s\n", staged->target().string().c_str());
+    if (!p.ok) std::fprintf(stderr, "srsplan: warning: %s\n", p.message.c_str());
   }
   return 0;
 }

@@ -28,12 +28,20 @@ struct BenchPlanArgs {
   std::string planners;     ///< comma-separated; empty = all
   double time_limit_s{0.0}; ///< 0 = the scenario's
   std::string json_path;
+  /** Optimal planner budgets "0.5,1,2" (s; each its own cell, for path length against time). */
+  std::string optimal_times;
+  /** Results folder: table.txt, table.csv, plan_runs.csv, bench_plan.json, ompl_benchmark.log, box plots. */
+  std::string out;
+  bool force{false};
+  /** The cells in OMPL's benchmark log format (for Planner Arena). */
+  std::string ompl_log;
   bool quiet{false};
 };
 
-/** `srsplan bench plan`: every projection x planner, N seeded runs each, on a plan scenario; prints
- *  the table (success, median / p90 / mean time, path length, max |F|, projection call time) and the
- *  srs speed-up, and with --json writes {scenario, runs, time_limit_s, cells, projection_call_us}. */
+/** `srsplan bench plan`: every space x planner, N seeded runs each, on a plan scenario (the scenario's
+ *  request: margin, motion step, iteration cap, simplify); prints the table (bench::PrintPlanTable) and
+ *  srs_chart's comparison; --json writes bench::PlanBenchmarkJson, --ompl-log OMPL's benchmark log,
+ *  --out a results folder with the tables, the runs, the log and box plots (gnuplot). */
 int RunBenchPlan(const BenchPlanArgs& args);
 
 }  // namespace srsplan::app

@@ -7,26 +7,8 @@
 #include <stdexcept>
 
 #include "planner/constrained/srs_projection.h"
-#include "ik/statistics.h"
 
 namespace srsplan::bench {
-namespace {
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return Percentile(v, 0.5);
-}
-double Quantile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return Percentile(v, p);
-}
-double Mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
-}  // namespace
 
 PlanCase WallCase(const RobotModel& model, bool with_wall) {
   PlanCase c;
@@ -63,97 +45,106 @@ PlanCase WallCase(const RobotModel& model, bool with_wall) {
   return c;
 }
 
+std::string CellPlannerLabel(const PlanCell& cell) {
+  if (!planner::IsOptimalPlanner(cell.planner)) return cell.planner;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s@%gs", cell.planner.c_str(), cell.time_limit_s);
+  return buf;
+}
+
 std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionWorld* world, const PlanCase& plan_case,
                                        const PlanBenchmarkOptions& options, std::ostream* progress) {
   const std::vector<planner::Projection> projections =
       options.projections.empty() ? planner::AllProjections() : options.projections;
   const std::vector<std::string> planners =
-      options.planners.empty() ? planner::ConstrainedPlannerNames() : options.planners;
+      options.planners.empty() ? planner::FeasibilityPlannerNames() : options.planners;
   const planner::ConstrainedPlanner cp(model, world);
-  std::vector<PlanCell> cells;
+  planner::PlanRequest base;
+  if (options.request) {
+    base = *options.request;
+  } else {
+    base.constraint = plan_case.constraint;
+    base.start = plan_case.start;
+    base.goal = plan_case.goal;
+    base.sample_region = plan_case.region;
+  }
+  // The cells in order: planner, then budget (optimal planners), then projection.
+  struct Spec {
+    std::string planner;
+    double time_limit_s;
+    planner::Projection projection;
+  };
+  std::vector<Spec> specs;
   for (const std::string& name : planners) {
-    for (planner::Projection projection : projections) {
-      PlanCell cell;
-      cell.projection = projection;
-      cell.planner = name;
-      cell.runs = name == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs : options.runs;
-      for (int r = 0; r < cell.runs; ++r) {
-        planner::PlanRequest request;
-        request.constraint = plan_case.constraint;
-        request.start = plan_case.start;
-        request.goal = plan_case.goal;
-        request.projection = projection;
-        request.planner = name;
-        request.time_limit_s = options.time_limit_s;
-        request.seed = options.first_seed + static_cast<std::uint32_t>(r);
-        request.sample_region = plan_case.region;
-        const planner::PlanResult result = cp.Plan(request);
-        cell.times_s.push_back(result.timings.planning_s);
-        if (result.solved()) {
-          ++cell.solved;
-          cell.solved_times_s.push_back(result.timings.planning_s);
-          cell.path_lengths_rad.push_back(result.joint_length_rad);
-          cell.max_violation = std::max(cell.max_violation, result.max_violation);
-        } else if (result.status == planner::PlanStatus::kInvalidPath) {
-          ++cell.invalid_paths;
-        }
-        cell.projection_calls += result.projection.calls;
-        cell.projection_successes += result.projection.successes;
-        cell.on_held_branch += result.projection.on_held_branch;
-        cell.call_us.insert(cell.call_us.end(), result.projection.call_us.begin(), result.projection.call_us.end());
-        if (std::getenv("SRSPLAN_PLAN_DEBUG")) {
-          std::fprintf(stderr, "%s %s seed %u: %s %s (plan %.3f s, simplify %.3f s, %d raw, %d states, |F| %.2e, %ld proj, %ld samples, %ld draws)\n",
-                       name.c_str(), planner::to_string(projection), request.seed, planner::to_string(result.status),
-                       result.message.c_str(), result.timings.planning_s, result.timings.simplify_s,
-                       result.raw_states, static_cast<int>(result.path.size()), result.max_violation,
-                       result.projection.calls, result.projection.samples, result.projection.sample_attempts);
-        }
-        if (progress) {
-          *progress << "\r" << name << " / " << planner::to_string(projection) << ": run " << (r + 1) << "/"
-                    << cell.runs << ", solved " << cell.solved << "   " << std::flush;
-        }
+    std::vector<double> budgets{options.time_limit_s};
+    if (planner::IsOptimalPlanner(name) && !options.optimal_time_limits_s.empty()) budgets = options.optimal_time_limits_s;
+    for (double budget : budgets) {
+      for (planner::Projection projection : projections) specs.push_back({name, budget, projection});
+    }
+  }
+  std::vector<PlanCell> cells;
+  for (std::size_t c = 0; c < specs.size(); ++c) {
+    const Spec& spec = specs[c];
+    PlanCell cell;
+    cell.projection = spec.projection;
+    cell.planner = spec.planner;
+    cell.time_limit_s = spec.time_limit_s;
+    cell.runs = spec.planner == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs : options.runs;
+    for (int r = 0; r < cell.runs; ++r) {
+      if (progress) {
+        *progress << "\rcell " << (c + 1) << "/" << specs.size() << " " << CellPlannerLabel(cell) << " / "
+                  << planner::to_string(spec.projection) << ": run " << (r + 1) << "/" << cell.runs << ", solved "
+                  << cell.solved << "          " << std::flush;
       }
-      if (progress) *progress << "\n";
-      cells.push_back(std::move(cell));
+      planner::PlanRequest request = base;
+      request.projection = spec.projection;
+      request.planner = spec.planner;
+      request.time_limit_s = spec.time_limit_s;
+      request.seed = options.first_seed + static_cast<std::uint32_t>(r);
+      const planner::PlanResult result = cp.Plan(request);
+      PlanRun run;
+      run.seed = request.seed;
+      run.status = result.status;
+      run.ompl_status = result.ompl_status;
+      run.planning_s = result.timings.planning_s;
+      run.simplify_s = result.timings.simplify_s;
+      run.total_s = result.timings.total_s;
+      run.joint_length_rad = result.joint_length_rad;
+      run.max_violation = result.max_violation;
+      run.max_segment_violation = result.max_segment_violation;
+      run.raw_states = result.raw_states;
+      run.simplified_states = result.simplified_states;
+      run.path_states = static_cast<int>(result.path.size());
+      run.checked_states = result.projection.checked_states;
+      run.collision_queries = result.projection.collision_queries;
+      run.projection_calls = result.projection.calls;
+      cell.run_records.push_back(run);
+      cell.times_s.push_back(result.timings.planning_s);
+      if (result.solved()) {
+        ++cell.solved;
+        cell.solved_times_s.push_back(result.timings.planning_s);
+        cell.path_lengths_rad.push_back(result.joint_length_rad);
+        cell.max_violation = std::max(cell.max_violation, result.max_violation);
+      } else if (result.status == planner::PlanStatus::kInvalidPath) {
+        ++cell.invalid_paths;
+      }
+      cell.projection_calls += result.projection.calls;
+      cell.projection_successes += result.projection.successes;
+      cell.on_held_branch += result.projection.on_held_branch;
+      cell.call_us.insert(cell.call_us.end(), result.projection.call_us.begin(), result.projection.call_us.end());
+      if (std::getenv("SRSPLAN_PLAN_DEBUG")) {
+        std::fprintf(stderr, "%s %s seed %u: %s %s (plan %.4f s, simplify %.4f s, len %.3f, %d raw, %d states, |F| %.2e, %ld ik, %ld checked, %ld queries)\n",
+                     CellPlannerLabel(cell).c_str(), planner::to_string(spec.projection), request.seed,
+                     planner::to_string(result.status), result.message.c_str(), result.timings.planning_s,
+                     result.timings.simplify_s, result.joint_length_rad, result.raw_states,
+                     static_cast<int>(result.path.size()), result.max_violation, result.projection.calls,
+                     result.projection.checked_states, result.projection.collision_queries);
+      }
     }
+    cells.push_back(std::move(cell));
   }
+  if (progress) *progress << "\r" << std::string(72, ' ') << "\r" << std::flush;
   return cells;
-}
-
-void PrintPlanTable(const std::vector<PlanCell>& cells, std::ostream& out) {
-  char line[512];
-  std::snprintf(line, sizeof line, "%-11s %-15s %7s %10s %10s %10s %10s %12s %10s %10s %9s %9s\n", "planner",
-                "projection", "solved", "median_s", "p90_s", "mean_s", "length", "max_|F|", "proj_med_us",
-                "proj_p99_us", "proj_ok", "on_branch");
-  out << line;
-  for (const PlanCell& c : cells) {
-    const double ok = c.projection_calls ? static_cast<double>(c.projection_successes) / c.projection_calls : 0.0;
-    const double branch = c.projection_successes ? static_cast<double>(c.on_held_branch) / c.projection_successes : 0.0;
-    std::snprintf(line, sizeof line, "%-11s %-15s %3d/%-3d %10.4f %10.4f %10.4f %10.3f %12.2e %10.2f %10.2f %8.1f%% %8.1f%%\n",
-                  c.planner.c_str(), planner::to_string(c.projection), c.solved, c.runs, Median(c.times_s),
-                  Quantile(c.times_s, 0.9), Mean(c.times_s), c.path_lengths_rad.empty() ? 0.0 : Median(c.path_lengths_rad),
-                  c.max_violation, c.call_us.empty() ? 0.0 : Median(c.call_us),
-                  c.call_us.empty() ? 0.0 : Quantile(c.call_us, 0.99), 100.0 * ok, 100.0 * branch);
-    out << line;
-  }
-  // The speed-up of srs over each other projection, per planner (medians of all runs' planning times).
-  std::map<std::string, double> srs_median;
-  for (const PlanCell& c : cells) {
-    if (c.projection == planner::Projection::kSrs) srs_median[c.planner] = Median(c.times_s);
-  }
-  for (const PlanCell& c : cells) {
-    if (c.projection == planner::Projection::kSrs || !srs_median.count(c.planner)) continue;
-    if (c.solved == 0) {  // a median of failures is no time to compare with
-      std::snprintf(line, sizeof line, "speed-up %-11s srs vs %-15s      n/a (solved 0/%d)\n", c.planner.c_str(),
-                    planner::to_string(c.projection), c.runs);
-      out << line;
-      continue;
-    }
-    std::snprintf(line, sizeof line, "speed-up %-11s srs vs %-15s %8.1fx (median %.4f s vs %.4f s; solved %d/%d)\n",
-                  c.planner.c_str(), planner::to_string(c.projection), Median(c.times_s) / srs_median[c.planner],
-                  srs_median[c.planner], Median(c.times_s), c.solved, c.runs);
-    out << line;
-  }
 }
 
 }  // namespace srsplan::bench

@@ -36,13 +36,42 @@ struct PlanBenchmarkOptions {
   /** Runs for the other planners when set (srsplan_plan_benchmark's --other-runs). */
   std::optional<int> other_runs;
   double time_limit_s{10.0};
+  /** The optimal planner (planner::OptimalPlannerNames) runs once per budget here, so that the table
+   *  gives its path length against time; empty = time_limit_s alone. */
+  std::vector<double> optimal_time_limits_s;
   std::uint32_t first_seed{1};
   bool progress{false};
+  /** The request every run starts from (the scenario's: constraint, ends, margin, motion step, iteration
+   *  cap, simplify, ...); its projection, planner, seed and time limit are set per run. Unset = built
+   *  from the PlanCase. */
+  std::optional<planner::PlanRequest> request;
+};
+
+/** One run of a cell. */
+struct PlanRun {
+  std::uint32_t seed{0};
+  planner::PlanStatus status{planner::PlanStatus::kNotSolved};
+  int ompl_status{0};  ///< the OMPL planner's status (planner::OmplPlannerStatusNames)
+  double planning_s{0.0};
+  double simplify_s{0.0};
+  double total_s{0.0};
+  double joint_length_rad{0.0};  ///< of a solved run
+  double max_violation{0.0};
+  double max_segment_violation{0.0};
+  int raw_states{0};
+  int simplified_states{0};
+  int path_states{0};
+  long checked_states{0};
+  long collision_queries{0};
+  long projection_calls{0};
+  bool solved() const { return status == planner::PlanStatus::kSolved; }
 };
 
 struct PlanCell {
   planner::Projection projection;
   std::string planner;
+  double time_limit_s{0.0};
+  std::vector<PlanRun> run_records;  ///< every run, in seed order
   int runs{0};
   int solved{0};
   int invalid_paths{0};
@@ -56,12 +85,13 @@ struct PlanCell {
   std::vector<double> call_us;          ///< per-call projection times, pooled over the runs
 };
 
-/** Runs every projection x planner cell, seeds first_seed, first_seed + 1, ... */
+/** "RRTConnect", or "AITstar@0.5s" for an optimal planner's cell (its budget). */
+std::string CellPlannerLabel(const PlanCell& cell);
+
+/** Runs every projection x planner cell, seeds first_seed, first_seed + 1, ...; `progress` (when given)
+ *  shows the cell and run on one line, rewritten in place. */
 std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionWorld* world, const PlanCase& plan_case,
                                        const PlanBenchmarkOptions& options, std::ostream* progress);
 
-/** Our table: one line per cell (solved, median / p90 / mean planning time, path length, max |F|,
- *  projection call median / p99 and success share), then the srs speed-up over each other projection. */
-void PrintPlanTable(const std::vector<PlanCell>& cells, std::ostream& out);
 
 }  // namespace srsplan::bench
