@@ -8,16 +8,16 @@ description: "Glass held upright over a wall on a table: srs projection vs OMPL'
 robot:
   urdf: ../meshes/iiwa14/urdf/iiwa14.urdf
   collision: capsules
-initial_joints: [-0.588003, 0.882403, 0.0, -0.815800, 0.0, 1.443390, 2.553590]
+initial_joints: [-0.58800260354756728, 0.88240268714224501, 0.0, -0.81580038347695372, 0.0, 1.4433895829705945, 2.5535900500422253]
 task:
   kind: plan
-  goal_joints: [0.588003, 0.882403, 0.0, -0.815800, 0.0, 1.443390, -2.553590]
+  goal_joints: [0.58800260354756728, 0.88240268714224501, 0.0, -0.81580038347695372, 0.0, 1.4433895829705945, -2.5535900500422253]
   constraint:
     axis: [0, 0, -1]
     tolerance: 1.0e-6
     tool_offset: {position_m: [0, 0, 0.1]}
   planner: RRTConnect
-  projections: [srs, newton, atlas]
+  projections: [srs_chart, srs, newton, atlas]
   time_limit_s: 30
   seed: 1
 scene:

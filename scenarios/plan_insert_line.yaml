@@ -9,7 +9,7 @@ description: "Along a line into a slot with fixed orientation, a pillar near the
 robot:
   urdf: ../meshes/iiwa14/urdf/iiwa14.urdf
   collision: capsules
-initial_joints: [0.348771, 0.468306, 0.0, -1.249976, 0.0, 1.423311, -2.792822]
+initial_joints: [0.34877100358390717, 0.46830561939329068, 0.0, -1.2499758944548538, 0.0, 1.4233111397416489, -2.7928216500058864]
 task:
   kind: plan
   goal_pose: {position_m: [0.55, 0.2, 0.2], rpy_rad: [3.141592653589793, 0, 0]}
@@ -19,7 +19,7 @@ task:
     tolerance: 1.0e-6
     tool_offset: {position_m: [0, 0, 0.05]}
   planner: RRTConnect
-  projections: [srs, newton]
+  projections: [srs_chart, srs, newton]
   time_limit_s: 30
   seed: 1
   region: {min_m: [0.5, 0.15, 0.15], max_m: [0.6, 0.25, 0.55]}

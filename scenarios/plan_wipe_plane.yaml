@@ -7,17 +7,17 @@ description: "Tool on the table plane, pointing down, around a box: srs vs newto
 robot:
   urdf: ../meshes/iiwa14/urdf/iiwa14.urdf
   collision: capsules
-initial_joints: [-0.528074, 1.003003, 0.0, -1.120110, 0.0, 1.018479, 2.613518]
+initial_joints: [-0.52807444842635964, 1.0030033707039512, 0.0, -1.1201101102696644, 0.0, 1.0184791726161775, 2.6135182051634334]
 task:
   kind: plan
-  goal_joints: [0.528074, 1.003003, 0.0, -1.120110, 0.0, 1.018479, -2.613518]
+  goal_joints: [0.52807444842635964, 1.0030033707039512, 0.0, -1.1201101102696644, 0.0, 1.0184791726161775, -2.6135182051634334]
   constraint:
     axis: [0, 0, -1]
     plane: {point_m: [0, 0, 0.2], normal: [0, 0, 1]}
     tolerance: 1.0e-6
     tool_offset: {position_m: [0, 0, 0.05]}
   planner: RRTConnect
-  projections: [srs, newton]
+  projections: [srs_chart, srs, newton]
   time_limit_s: 30
   seed: 1
   region: {min_m: [0.2, -0.8, 0.15], max_m: [0.9, 0.8, 0.25]}
