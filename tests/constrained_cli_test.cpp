@@ -10,6 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/scenario_loader.h"
+#include "scene/collision_world.h"
+#include "scene/motion_check.h"
+#include "scene/robot_geometry.h"
 #include "test_support.h"
 
 namespace srsplan {
@@ -83,6 +87,72 @@ TEST(PlanScenarios, EachIsSolvedAndEveryInterpolatedStateHoldsTheConstraint) {
   }
 }
 
+// What each plan scenario holds, written out here: the tool's z axis (or its whole rotation), the
+// plane's height or the line's (x, y), the tool offset.
+struct ChartExpectation {
+  const char* scenario;
+  double tool_offset_m;
+  Eigen::Vector3d axis;
+  std::optional<Eigen::Matrix3d> rotation;
+  std::optional<double> plane_z;
+  std::optional<Eigen::Vector2d> line;
+};
+
+TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
+  const Eigen::Matrix3d down = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d down_turned = Eigen::AngleAxisd(1.57, Eigen::Vector3d::UnitZ()).toRotationMatrix() * down;
+  const Eigen::Vector3d z_down(0, 0, -1);
+  const std::vector<ChartExpectation> cases = {
+      {"plan_carry_upright", 0.1, z_down, std::nullopt, std::nullopt, std::nullopt},
+      {"plan_wipe_plane", 0.05, z_down, std::nullopt, 0.2, std::nullopt},
+      {"plan_insert_line", 0.05, z_down, down, std::nullopt, Eigen::Vector2d(0.55, 0.2)},
+      {"plan_slot", 0.1, z_down, std::nullopt, std::nullopt, std::nullopt},
+      {"plan_shelf", 0.1, Eigen::Vector3d(1, 0, 0), std::nullopt, std::nullopt, std::nullopt},
+      {"plan_wipe_around_post", 0.05, z_down, std::nullopt, 0.15, std::nullopt},
+      {"plan_insert_beside_plate", 0.05, z_down, down_turned, std::nullopt, Eigen::Vector2d(0.55, -0.16)},
+      {"plan_long_reorient", 0.1, z_down, std::nullopt, std::nullopt, std::nullopt},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.scenario);
+    ScopedTempDir dir;
+    const auto run = RunSrsplan(dir.path(), "run '" + Scenario(c.scenario) + "' --out '" + (dir / "out").string() +
+                                                "' --set task.projections=[srs_chart] --set task.max_iterations=200000 --quiet");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
+    ASSERT_TRUE(metrics["projections"]["srs_chart"]["solved"].get<bool>()) << metrics.dump(2);
+    EXPECT_LE(metrics["projections"]["srs_chart"]["max_violation"].get<double>(), 1e-9);
+    const auto path = Trajectory(dir / "out/trajectory_srs_chart.csv");
+    ASSERT_GE(path.size(), 2u);
+    // The scene's own collision world, from the scenario file, and its motion check at the motion step.
+    const app::ScenarioPlan plan = app::LoadScenarioPlan(Scenario(c.scenario));
+    const app::Scenario& s = plan.runs.front();
+    const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
+    const CollisionWorld world(*s.model, geometry, s.spec.scene->obstacles, s.spec.scene->world);
+    auto ws = world.MakeWorkspace();
+    MotionCheckOptions motion;
+    motion.max_step_rad = s.plan->request.motion_step_rad;
+    MotionCheckResult checked;
+    ClearanceResult clearance;
+    EXPECT_LT((path.front() - s.plan->request.start).cwiseAbs().maxCoeff(), 1e-12);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const Eigen::Isometry3d X = IiwaDhForwardKinematics(path[i]) * Eigen::Translation3d(0, 0, c.tool_offset_m);
+      EXPECT_LT((X.linear().col(2) - c.axis).norm(), 1e-9) << "state " << i;
+      if (c.rotation) EXPECT_LT((X.linear() - *c.rotation).norm(), 1e-9) << "state " << i;
+      if (c.plane_z) EXPECT_NEAR(X.translation().z(), *c.plane_z, 1e-9) << "state " << i;
+      if (c.line) EXPECT_LT((X.translation().head<2>() - *c.line).norm(), 1e-9) << "state " << i;
+      EXPECT_TRUE(testing::Iiwa().WithinLimits(path[i])) << "state " << i;
+      if (i == 0) {
+        world.Evaluate(path[0], *ws, &clearance);
+        EXPECT_FALSE(clearance.collision);
+        continue;
+      }
+      EXPECT_LE((path[i] - path[i - 1]).cwiseAbs().maxCoeff(), motion.max_step_rad + 1e-9) << "state " << i;
+      CheckMotion(world, path[i - 1], path[i], motion, *ws, &checked);
+      EXPECT_EQ(checked.status, MotionStatus::kFree) << "motion " << i - 1 << "-" << i;
+    }
+  }
+}
+
 TEST(PlanScenarios, BadPlanScenariosNameTheFileAndField) {
   ScopedTempDir dir;
   const std::string text = ReadText(Scenario("plan_wipe_plane"));
@@ -95,14 +165,14 @@ TEST(PlanScenarios, BadPlanScenariosNameTheFileAndField) {
   };
   const std::vector<Bad> bad = {
       {"planner", ReplaceOnce(base, "planner: RRTConnect", "planner: RRTStar"), "task.planner: expected one of"},
-      {"projection", ReplaceOnce(base, "projections: [srs, newton]", "projections: [srs, gauss]"),
+      {"motion_step", ReplaceOnce(base, "  seed: 1\n", "  seed: 1\n  motion_step_rad: 0\n"), "task.motion_step_rad: expected a positive"},
+      {"projection", ReplaceOnce(base, "projections: [srs_chart, srs, newton]", "projections: [srs_chart, gauss]"),
        "task.projections[1]: expected one of"},
-      {"start", ReplaceOnce(base, "initial_joints: [-0.528074, 1.003003, 0.0, -1.120110, 0.0, 1.018479, 2.613518]",
-                            "initial_joints: [-0.528074, 1.003003, 0.0, -1.120110, 0.0, 1.318479, 2.613518]"),
+      {"start", ReplaceOnce(base, "1.0184791726161775, 2.6135182051634334]", "1.3184791726161775, 2.6135182051634334]"),
        "initial_joints: violates the constraint"},
       {"goal_collision", ReplaceOnce(base, "position_m: [0.6, 0.0, 0.15]", "position_m: [0.6, 0.35, 0.15]"),
        "task.goal_joints: in collision"},
-      {"goal_reach", ReplaceOnce(ReplaceOnce(base, "  goal_joints: [0.528074, 1.003003, 0.0, -1.120110, 0.0, 1.018479, -2.613518]\n", ""),
+      {"goal_reach", ReplaceOnce(ReplaceOnce(base, "  goal_joints: [0.52807444842635964, 1.0030033707039512, 0.0, -1.1201101102696644, 0.0, 1.0184791726161775, -2.6135182051634334]\n", ""),
                                  "  constraint:", "  goal_pose: {position_m: [2.0, 0.0, 0.2], rpy_rad: [3.141592653589793, 0, 0]}\n  constraint:"),
        "task.goal_pose: the SRS IK finds no answer"},
       {"constraint", ReplaceOnce(base, "    axis: [0, 0, -1]\n", "    axis: [0, 0, -1]\n    orientation: {rpy_rad: [0, 0, 0]}\n"),

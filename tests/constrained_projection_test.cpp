@@ -2,10 +2,7 @@
 // model), idempotent, keeping the input's elbow swivel, continuous, failing instead of jumping, and
 // allocation-free per call.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
@@ -13,19 +10,6 @@
 
 #include "planner/constrained/srs_projection.h"
 #include "test_support.h"
-
-// Counts heap allocations while g_count_allocations is set (this test program's global operator new).
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace srsplan::planner {
 namespace {
@@ -231,12 +215,14 @@ TEST(SrsProjection, ProjectionAndSolveFromDoNotAllocate) {
     if (srs.Sample(Region(), rng, q, ws)) inputs.push_back(q + 0.01 * Eigen::VectorXd::Ones(7));
   }
   int projected = 0;
-  g_allocations = 0;
-  g_count_allocations = true;
-  for (auto& x : inputs) projected += srs.Project(x, ws) == ProjectionStatus::kProjected;
-  for (int k = 0; k < 100; ++k) projected += srs.Sample(Region(), rng, q, ws);
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  long allocations = 0;
+  {
+    const srsplan::testing::CountAllocations count;
+    for (auto& x : inputs) projected += srs.Project(x, ws) == ProjectionStatus::kProjected;
+    for (int k = 0; k < 100; ++k) projected += srs.Sample(Region(), rng, q, ws);
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(projected, 150);
 }
 

@@ -179,6 +179,39 @@ inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
   return X;
 }
 
+/** The iiwa's shoulder P2, elbow P3 and wrist P4 in the base frame by the DH chain above (the origins
+ *  of frames 1, 3 and 5 of d = 0.36, 0, 0.42, 0, 0.40, 0, 0.126). */
+struct IiwaArmPoints {
+  Eigen::Vector3d shoulder, elbow, wrist;
+};
+inline IiwaArmPoints IiwaDhArmPoints(const Eigen::VectorXd& q) {
+  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
+  const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  IiwaArmPoints p;
+  for (int i = 0; i < 5; ++i) {
+    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
+    Eigen::Matrix4d A;
+    A << ct, -st * ca, st * sa, 0.0, st, ct * ca, -ct * sa, 0.0, 0.0, sa, ca, d[i], 0.0, 0.0, 0.0, 1.0;
+    T = T * A;
+    if (i == 0) p.shoulder = T.block<3, 1>(0, 3);
+    if (i == 2) p.elbow = T.block<3, 1>(0, 3);
+    if (i == 4) p.wrist = T.block<3, 1>(0, 3);
+  }
+  return p;
+}
+
+/** The swivel angle as srsplan defines it (SrsSolver::SwivelAngle's documentation), written out here on
+ *  the DH points: the elbow's angle about the shoulder-wrist axis u from the plane holding u and the
+ *  base's z axis, positive by the right hand about u. */
+inline double IiwaDhSwivel(const Eigen::VectorXd& q) {
+  const IiwaArmPoints p = IiwaDhArmPoints(q);
+  const Eigen::Vector3d u = (p.wrist - p.shoulder).normalized();
+  const Eigen::Vector3d ref = (Eigen::Vector3d::UnitZ() - u.z() * u).normalized();
+  const Eigen::Vector3d e = (p.elbow - p.shoulder) - (p.elbow - p.shoulder).dot(u) * u;
+  return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
+}
+
 /** Position error (m) and rotation angle (rad) between two poses, computed here (the angle from the
  *  quaternion of R_a^T R_b), independently of ik's ComputePoseError. */
 struct PoseGap {
@@ -199,6 +232,19 @@ inline PoseGap IiwaPoseGap(const Eigen::VectorXd& q, const Eigen::Isometry3d& X)
  *  instantiates the SVD once). JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export a
  *  MatrixXd instantiation, which then preempts the one inside libompl (OMPL's Newton projection asserts). */
 Eigen::VectorXd SingularValues(const Jacobian& J);
+
+/** Counts the heap allocations (this test program's operator new, test_support.cpp) made while it lives. */
+class CountAllocations {
+ public:
+  CountAllocations();
+  ~CountAllocations();
+  CountAllocations(const CountAllocations&) = delete;
+  CountAllocations& operator=(const CountAllocations&) = delete;
+  long count() const;
+
+ private:
+  long start_;
+};
 
 /** Prints q with full precision, for reproducers in SCOPED_TRACE. */
 inline std::string Reproducer(const std::string& label, std::uint64_t seed, int index, const Eigen::VectorXd& q) {

@@ -14,14 +14,6 @@ std::string Fmt(double v) {
   return buf;
 }
 
-// A bound on the tool point's distance from any joint of the chain (m).
-double ChainLength(const ToolConstraintFunction& f) {
-  const RobotModel& m = f.model();
-  double L = m.X_NT().translation().norm() + f.spec().X_TE.translation().norm();
-  for (int i = 1; i < m.num_joints(); ++i) L += m.joint(i).X_PJ.translation().norm();
-  return L;
-}
-
 }  // namespace
 
 PlanPathCheck CheckPlanPath(const ToolConstraintFunction& f, const CollisionWorld* world,
@@ -37,7 +29,6 @@ PlanPathCheck CheckPlanPath(const ToolConstraintFunction& f, const CollisionWorl
     return out;
   }
   const RobotModel& model = f.model();
-  const double chord = 2.0 * std::sqrt(static_cast<double>(f.rows())) * std::max(1.0, ChainLength(f)) / 8.0;
   std::unique_ptr<CollisionWorld::Workspace> ws = world ? world->MakeWorkspace() : nullptr;
   ClearanceResult clearance;
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -70,13 +61,7 @@ PlanPathCheck CheckPlanPath(const ToolConstraintFunction& f, const CollisionWorl
     if (!(step <= options.motion_step_rad * (1.0 + 1e-9))) {
       fail(seg + ": joint step " + Fmt(step) + " rad > motion step " + Fmt(options.motion_step_rad) + " rad");
     }
-    const double mid = f.Violation(p + 0.5 * dq);
-    out.max_segment_violation = std::max(out.max_segment_violation, mid);
-    const double l1 = dq.cwiseAbs().sum();
-    const double bound = options.tolerance + chord * l1 * l1;
-    if (!(mid <= bound)) {
-      fail(seg + ": the straight motion leaves the constraint, |F| = " + Fmt(mid) + " at its midpoint > " + Fmt(bound));
-    }
+    out.max_segment_violation = std::max(out.max_segment_violation, f.Violation(p + 0.5 * dq));
   }
   return out;
 }

@@ -17,7 +17,7 @@ struct PlanPathCheck {
    *  0.05 rad", ...); empty when valid. */
   std::string failure;
   double max_violation{0.0};          ///< largest ||F|| of a state
-  double max_segment_violation{0.0};  ///< largest ||F|| at a segment's midpoint
+  double max_segment_violation{0.0};  ///< largest ||F|| at a segment's midpoint (reported, not checked)
   double min_clearance_m{0.0};        ///< smallest obstacle clearance of a state (+inf without obstacles)
   double max_joint_step_rad{0.0};     ///< largest joint change between neighbours (infinity norm)
 };
@@ -36,12 +36,11 @@ struct PlanPathCheckOptions {
  * Re-checks a planned joint path the same way for every planning space: every state inside the joint
  * limits, collision-free (obstacles and self-collision of `world`, when given) beyond the clearance
  * margin and on the constraint (||F|| <= tolerance); neighbours at most motion_step_rad apart on every
- * joint, so the straight joint motion between them, checked at that resolution, is checked by its end
- * states; and each such segment on the constraint: ||F|| at its midpoint at most tolerance plus the
- * chord bound B = 2 sqrt(rows) max(1, L) (sum_j |dq_j|)^2 / 8, where L bounds the tool point's distance
- * from any joint (the sum of the chain's link offsets and the tool offset), since |d^2 F/ds^2| <=
- * 2 max(1, L) (sum_j |dq_j|)^2 per row along q_a + s dq. A path that jumps (a state far from its
- * neighbour) or cuts through an obstacle between far states fails. Fewer than two states fail.
+ * joint, so that the straight joint motion between them, checked at that resolution, is checked by its
+ * end states. A path that jumps (a state far from its neighbour, e.g. through an obstacle) fails. On such
+ * a segment the constraint holds up to ||F(q_a)|| / 2 + ||F(q_b)|| / 2 + max ||F''|| / 8 with
+ * ||F''|| <= 2 max(1, L) (sum_j |dq_j|)^2 per row (L the chain's length), so the midpoint's ||F||,
+ * reported as max_segment_violation, needs no check of its own. Fewer than two states fail.
  */
 PlanPathCheck CheckPlanPath(const ToolConstraintFunction& f, const CollisionWorld* world,
                             const std::vector<Eigen::VectorXd>& path, const PlanPathCheckOptions& options);

@@ -1,0 +1,222 @@
+// Planning in the SRS chart (Projection::kSrsChart) on the wall case: every planner's path is
+// re-checked here state by state by the test's own DH model (the tool held pointing down to 1e-9), the
+// joint limits and the scene's collision world, with no joint moving more than the motion step between
+// neighbours; the same seed gives the same bits; a goal on another branch is solved again on the start's
+// branch or refused naming both; a start on a branch boundary is refused. The re-check every space's path
+// goes through (ConstrainedPlanner::CheckPath) turns down a path that jumps, one through the wall, one off
+// the constraint, one inside the clearance margin, one beyond a joint limit.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "bench/plan_benchmark.h"
+#include "ik/srs_solver.h"
+#include "planner/constrained/constrained_planner.h"
+#include "scene/collision_world.h"
+#include "scene/robot_geometry.h"
+#include "test_support.h"
+
+namespace srsplan::planner {
+namespace {
+
+using srsplan::testing::Iiwa;
+using srsplan::testing::IiwaDhForwardKinematics;
+
+struct World {
+  bench::PlanCase plan_case = bench::WallCase(Iiwa());
+  RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
+  CollisionWorld world{Iiwa(), geometry, plan_case.obstacles};
+};
+const World& TheWorld() {
+  static const World w;
+  return w;
+}
+
+PlanRequest Request(const std::string& planner, std::uint32_t seed) {
+  const auto& c = TheWorld().plan_case;
+  PlanRequest r;
+  r.constraint = c.constraint;
+  r.start = c.start;
+  r.goal = c.goal;
+  r.projection = Projection::kSrsChart;
+  r.planner = planner;
+  r.seed = seed;
+  r.time_limit_s = 120.0;  // a generous end; the iteration cap decides
+  r.max_iterations = IsOptimalPlanner(planner) ? 3000 : 200000;
+  return r;
+}
+
+// The path checked here: pointing down by the DH model, limits, collision, steps, the ends.
+void ExpectValidWallPath(const PlanRequest& request, const PlanResult& result) {
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.message;
+  ASSERT_GE(result.path.size(), 2u);
+  EXPECT_EQ(result.path.front(), request.start);
+  EXPECT_EQ(result.path.back(), request.goal);
+  auto ws = TheWorld().world.MakeWorkspace();
+  ClearanceResult clearance;
+  for (std::size_t i = 0; i < result.path.size(); ++i) {
+    SCOPED_TRACE("state " + std::to_string(i));
+    const Eigen::VectorXd& q = result.path[i];
+    const Eigen::Isometry3d X = IiwaDhForwardKinematics(q);
+    EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9);
+    EXPECT_TRUE(Iiwa().WithinLimits(q));
+    TheWorld().world.Evaluate(q, *ws, &clearance);
+    EXPECT_FALSE(clearance.collision);
+    if (i > 0) EXPECT_LE((q - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+  }
+  EXPECT_LE(result.max_violation, 1e-9);
+}
+
+TEST(SrsChartPlanner, EveryPlannerPlansAroundTheWallAndEveryStateIsValid) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  for (const std::string& name : ConstrainedPlannerNames()) {
+    SCOPED_TRACE(name);
+    const PlanRequest request = Request(name, 1);
+    const PlanResult result = planner.Plan(request);
+    ExpectValidWallPath(request, result);
+    EXPECT_GT(result.projection.checked_states, 0);
+    EXPECT_GT(result.projection.calls, 0);
+  }
+}
+
+TEST(SrsChartPlanner, TheSameSeedGivesTheSamePathBits) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  const PlanResult a = planner.Plan(Request("RRTConnect", 4));
+  const PlanResult b = planner.Plan(Request("RRTConnect", 4));
+  ASSERT_EQ(a.status, PlanStatus::kSolved) << a.message;
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << "state " << i;
+  EXPECT_EQ(a.projection.calls, b.projection.calls);
+}
+
+// Goals on another branch than the wall case's start, found by the SRS IK at poses pointing down (no
+// obstacles): `start_has` says whether the start's branch has an answer inside the limits at the same
+// pose and swivel.
+struct OtherBranchGoal {
+  Eigen::VectorXd q;
+  Eigen::VectorXd on_start_branch;  // that answer, when there is one
+};
+std::vector<OtherBranchGoal> OtherBranchGoals(bool start_has) {
+  const SrsSolver solver(Iiwa());
+  auto ws = solver.MakeWorkspace();
+  IkResult r, s;
+  const SrsBranch start_branch = *solver.BranchOf(TheWorld().plan_case.start);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<OtherBranchGoal> out;
+  const ToolConstraintFunction f(Iiwa(), TheWorld().plan_case.constraint);
+  for (int k = 0; k < 20000 && out.size() < 3; ++k) {
+    Eigen::Isometry3d X_BE = Eigen::Isometry3d::Identity();
+    X_BE.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                    Eigen::AngleAxisd(-M_PI + 2 * M_PI * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X_BE.translation() = Eigen::Vector3d(0.3 + 0.4 * unit(rng), -0.5 + unit(rng), 0.2 + 0.5 * unit(rng));
+    const Eigen::Isometry3d X_BT = X_BE * TheWorld().plan_case.constraint.X_TE.inverse();
+    const double swivel = -1.0 + 2.0 * unit(rng);
+    SrsBranch b = start_branch;
+    b.sign[static_cast<std::size_t>(k % 3)] *= -1;
+    solver.SolveOnBranch(X_BT, swivel, b, TheWorld().plan_case.start, IkOptions{}, *ws, &r);
+    if (!r.solved()) continue;
+    if (!Iiwa().WithinLimits(r.q) || f.Violation(r.q) > 1e-9) continue;
+    solver.SolveOnBranch(X_BT, swivel, start_branch, TheWorld().plan_case.start, IkOptions{}, *ws, &s);
+    if (s.solved() != start_has) continue;
+    out.push_back({r.q, s.solved() ? s.q : Eigen::VectorXd()});
+  }
+  return out;
+}
+
+TEST(SrsChartPlanner, AGoalOnAnotherBranchIsSolvedAgainOnTheStartsBranch) {
+  const auto goals = OtherBranchGoals(true);
+  ASSERT_EQ(goals.size(), 3u);
+  const ConstrainedPlanner planner(Iiwa(), nullptr);
+  for (const auto& g : goals) {
+    PlanRequest request = Request("RRTConnect", 1);
+    request.goal = g.q;
+    const PlanResult result = planner.Plan(request);
+    ASSERT_EQ(result.status, PlanStatus::kSolved) << result.message;
+    EXPECT_NE(result.message.find("solved again on the start's branch"), std::string::npos) << result.message;
+    // The path ends at the goal's tool pose and swivel on the start's branch: the IK's answer there.
+    EXPECT_LT((result.path.back() - g.on_start_branch).cwiseAbs().maxCoeff(), 1e-9);
+    const testing::PoseGap gap = testing::IiwaPoseGap(result.path.back(), IiwaDhForwardKinematics(g.q));
+    EXPECT_LT(gap.position_m, 1e-9);
+    EXPECT_LT(gap.rotation_rad, 1e-9);
+  }
+}
+
+TEST(SrsChartPlanner, AGoalWhosePoseTheStartsBranchCannotReachIsRefusedNamingBothBranches) {
+  const auto goals = OtherBranchGoals(false);
+  ASSERT_EQ(goals.size(), 3u);
+  const ConstrainedPlanner planner(Iiwa(), nullptr);
+  const SrsSolver solver(Iiwa());
+  for (const auto& g : goals) {
+    PlanRequest request = Request("RRTConnect", 1);
+    request.goal = g.q;
+    const PlanResult result = planner.Plan(request);
+    EXPECT_EQ(result.status, PlanStatus::kInvalidGoal);
+    const std::string expected = "goal: the goal is on branch " + to_string(*solver.BranchOf(g.q)) + ", the start on " +
+                                 to_string(*solver.BranchOf(request.start));
+    EXPECT_EQ(result.message.rfind(expected, 0), 0u) << result.message;
+    EXPECT_TRUE(result.path.empty());
+  }
+}
+
+TEST(SrsChartPlanner, AStartOnABranchBoundaryIsRefused) {
+  // The elbow straight (theta_4 = 0) and the tool pointing down: q4 = 0, q2 + q6 = pi (joints 2 and 6
+  // turn about parallel axes when joints 3 and 5 are zero).
+  Eigen::VectorXd start(7);
+  start << 0.0, 1.2, 0.0, 0.0, 0.0, M_PI - 1.2, 0.0;
+  ASSERT_LT((IiwaDhForwardKinematics(start).linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  const ConstrainedPlanner planner(Iiwa(), nullptr);
+  PlanRequest request = Request("RRTConnect", 1);
+  request.start = start;
+  const PlanResult result = planner.Plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(result.message.rfind("start: a bend (theta_2, theta_4 or theta_6) is zero", 0), 0u) << result.message;
+}
+
+TEST(PlanPathCheck, APathThatJumpsThroughTheWallOrLeavesTheConstraintIsAnInvalidPath) {
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  PlanRequest request = Request("RRTConnect", 1);
+  const PlanResult good = planner.Plan(request);
+  ASSERT_EQ(good.status, PlanStatus::kSolved) << good.message;
+  // The planner's own path passes the re-check, for every space's tolerance.
+  for (Projection p : {Projection::kSrsChart, Projection::kAtlas, Projection::kNewton}) {
+    PlanRequest r = request;
+    r.projection = p;
+    EXPECT_EQ(planner.CheckPath(r, good.path).status, PlanStatus::kSolved) << to_string(p);
+  }
+  const auto& c = TheWorld().plan_case;
+  // Start and goal alone: both on the constraint and valid, but the flange crosses the wall between them.
+  PlanResult jump = planner.CheckPath(request, {c.start, c.goal});
+  EXPECT_EQ(jump.status, PlanStatus::kInvalidPath);
+  EXPECT_EQ(jump.message.rfind("the reported path fails the re-check at segment 0-1: joint step", 0), 0u) << jump.message;
+  // The same move in small straight joint steps: start and goal differ in joints 1 and 7 alone (both
+  // turn about the vertical), so every state points down, but the flange goes through the wall.
+  std::vector<Eigen::VectorXd> straight;
+  for (int k = 0; k <= 200; ++k) straight.push_back(c.start + (c.goal - c.start) * (k / 200.0));
+  const PlanResult through = planner.CheckPath(request, straight);
+  EXPECT_EQ(through.status, PlanStatus::kInvalidPath);
+  EXPECT_NE(through.message.find(": in collision"), std::string::npos) << through.message;
+  EXPECT_LE(through.max_violation, 1e-9);
+  // One state of the good path tilted by 1e-3 rad.
+  std::vector<Eigen::VectorXd> tilted = good.path;
+  tilted[tilted.size() / 2][5] += 1e-3;
+  const PlanResult off = planner.CheckPath(request, tilted);
+  EXPECT_EQ(off.status, PlanStatus::kInvalidPath);
+  EXPECT_NE(off.message.find("state " + std::to_string(tilted.size() / 2) + ": |F| ="), std::string::npos) << off.message;
+  // A margin larger than the path's clearance.
+  PlanRequest margin = request;
+  margin.clearance_margin_m = good.min_clearance_m + 0.01;
+  const PlanResult close = planner.CheckPath(margin, good.path);
+  EXPECT_EQ(close.status, PlanStatus::kInvalidPath);
+  EXPECT_NE(close.message.find("inside the clearance margin"), std::string::npos) << close.message;
+  // A state beyond joint 4's limit.
+  std::vector<Eigen::VectorXd> beyond = good.path;
+  beyond[1][3] = 2.2;
+  EXPECT_NE(planner.CheckPath(request, beyond).message.find("state 1: outside the joint limits"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace srsplan::planner
