@@ -82,6 +82,30 @@ TEST(SrsChartPlanner, EveryPlannerPlansAroundTheWallAndEveryStateIsValid) {
   }
 }
 
+TEST(SrsChartPlanner, TheRelaxationNeverLengthensThePath) {
+  // The same seed with and without relaxation: the same raw path, then waypoints moved only when the
+  // walked joint length gets shorter (the length measured here on the reported joints).
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  auto length = [](const PlanResult& r) {
+    double l = 0.0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) l += (r.path[i] - r.path[i - 1]).norm();
+    return l;
+  };
+  int shorter = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    PlanRequest request = Request("RRTConnect", seed);
+    request.chart.relax_passes = 0;
+    const PlanResult plain = planner.Plan(request);
+    request.chart.relax_passes = 30;
+    const PlanResult relaxed = planner.Plan(request);
+    ASSERT_EQ(plain.status, PlanStatus::kSolved) << plain.message;
+    ASSERT_EQ(relaxed.status, PlanStatus::kSolved) << relaxed.message;
+    EXPECT_LE(length(relaxed), length(plain) + 1e-9) << "seed " << seed;
+    shorter += length(relaxed) < length(plain) - 1e-3;
+  }
+  EXPECT_GE(shorter, 1);  // it does something
+}
+
 TEST(SrsChartPlanner, TheSameSeedGivesTheSamePathBits) {
   const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
   const PlanResult a = planner.Plan(Request("RRTConnect", 4));

@@ -2,6 +2,7 @@
 // model), idempotent, keeping the input's elbow swivel, continuous, failing instead of jumping, and
 // allocation-free per call.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -111,6 +112,37 @@ TEST(SrsSampler, EverySampleIsOnTheManifoldInsideTheLimits) {
       EXPECT_TRUE(model.WithinLimits(q));
     }
     EXPECT_GE(solved, 290);
+  }
+}
+
+TEST(SrsSampler, SamplesOnABranchKeepItsSignsAndTheSwivelBand) {
+  // The planner's sampler: on the start's branch, swivels within the band (signs of q2, -q4, q6 and the
+  // swivel read off the DH model here).
+  const RobotModel& model = Iiwa();
+  const ToolConstraintFunction f(model, AxisDown());
+  const SrsProjection srs(model, f);
+  auto ws = srs.MakeWorkspace();
+  std::mt19937_64 rng(22);
+  Eigen::VectorXd q(7);
+  for (const std::array<int, 3> signs : {std::array<int, 3>{1, 1, 1}, std::array<int, 3>{1, 1, -1}, std::array<int, 3>{-1, 1, -1}}) {
+    SrsSampleBias bias;
+    bias.branch.sign = signs;
+    bias.swivel_centre_rad = 0.4;
+    bias.swivel_half_width_rad = 0.3;
+    bias.theta_init = Eigen::VectorXd::Zero(7);
+    int solved = 0;
+    for (int k = 0; k < 300; ++k) {
+      if (!srs.SampleOnBranch(Region(), bias, rng, q, ws)) continue;
+      ++solved;
+      SCOPED_TRACE(Reproducer("sample", 22, k, q));
+      EXPECT_LT(OracleViolation(AxisDown(), q), 1e-9);
+      EXPECT_TRUE(model.WithinLimits(q));
+      EXPECT_EQ(q[1] > 0 ? 1 : -1, signs[0]);
+      EXPECT_EQ(-q[3] > 0 ? 1 : -1, signs[1]);
+      EXPECT_EQ(q[5] > 0 ? 1 : -1, signs[2]);
+      EXPECT_LE(std::abs(std::remainder(srsplan::testing::IiwaDhSwivel(q) - 0.4, 2 * M_PI)), 0.3 + 1e-7);
+    }
+    EXPECT_GE(solved, 100);
   }
 }
 
