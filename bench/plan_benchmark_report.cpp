@@ -316,7 +316,7 @@ std::string PlanBoxPlotScript(const std::string& title) {
     const char* ylabel;
     const char* column;
     bool log;
-  } plots[] = {{"plan_times", "planning time (s), every run", "7", true},
+  } plots[] = {{"plan_times", "planning time (s), every run", "($7 > 0 ? $7 : 1/0)", true},
                {"path_lengths", "joint-space path length (rad), solved runs", "($6 == 1 ? $10 : 1/0)", false}};
   for (const auto& p : plots) {
     for (bool svg : {false, true}) {
@@ -325,8 +325,7 @@ std::string PlanBoxPlotScript(const std::string& title) {
          << "set title '" << title << ": " << p.ylabel << "'\n"
          << "set ylabel '" << p.ylabel << "'\n"
          << (p.log ? "set logscale y\n" : "unset logscale y\n")
-         << "plot 'plan_runs.csv' skip 1 using (1):" << (p.column[0] == '(' ? p.column : std::string("") + "$" + p.column)
-         << ":(0.5):1\n";
+         << "plot 'plan_runs.csv' skip 1 using (1):" << p.column << ":(0.5):1\n";
     }
   }
   return gp.str();

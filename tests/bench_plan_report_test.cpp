@@ -3,6 +3,7 @@
 // against hand-computed medians and percentiles; srs_chart's comparison line; and `srsplan bench plan
 // --out --ompl-log` on a real scenario, its files read back.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -285,6 +286,12 @@ TEST(PlanBenchmarkReport, BenchPlanWritesTheFolderAndTheOmplLog) {
   EXPECT_NE(run.out.find("srs_chart RRTConnect: solved 2/2"), std::string::npos) << run.out;
   for (const char* f : {"table.txt", "table.csv", "plan_runs.csv", "bench_plan.json", "ompl_benchmark.log", "plots.gp"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+  }
+  // The box plots, drawn by gnuplot when it is installed (plots.log is removed when gnuplot is silent).
+  if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "out/plan_times.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "out/path_lengths.svg"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "out/plots.log")) << ReadText(dir / "out/plots.log");
   }
   const Log log = ParseLog(ReadText(dir / "plan.log"));
   ASSERT_EQ(log.planners.size(), 2u);

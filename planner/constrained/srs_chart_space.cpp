@@ -488,6 +488,7 @@ void Relax(og::PathGeometric& path, const ob::SpaceInformationPtr& si, ChartCont
         if (!c.Walk(As(candidate), As(d), false, &t, &ld, nullptr, budget - la)) continue;
         la = ld = 0.0;
         if (!c.Walk(As(a), As(candidate), true, &t, &la) || !c.Walk(As(candidate), As(d), true, &t, &ld)) continue;
+        if (!(la + ld < before - kMinGain)) continue;
         space->copyState(b, candidate);
         length[i - 1] = la;
         length[i] = ld;
