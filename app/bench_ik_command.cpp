@@ -9,13 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
-#include "app/machine_info.h"
+#include "planner/scenario/atomic_file.h"
+#include "planner/scenario/machine_info.h"
 #include "ik/solver_registry.h"
 #include "bench/ik_benchmark.h"
 #include "ik/srs_solver.h"
 
 namespace srsplan::app {
+
+using namespace srsplan::scenario;  // the scenario library: loading, results files
 
 namespace {
 

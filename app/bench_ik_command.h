@@ -2,12 +2,12 @@
 
 #include <string>
 
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 namespace srsplan::app {
 
 struct BenchIkArgs {
-  RobotArgs robot;
+  scenario::RobotArgs robot;
   int samples{10000};
   double tol{1e-5};
   unsigned long long seed{42};

@@ -1,5 +1,6 @@
 // srsplan: repeatable, collision-aware motion of 7-DOF SRS arms. Maps errors to exit codes:
-// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error.
+// 0 success, 1 bad input (file, field or option), 2 usage, 3 internal error, 4 a plan whose every
+// projection found no path (its results are written).
 #include <cstdio>
 #include <exception>
 #include <stdexcept>
@@ -9,16 +10,27 @@
 #include "app/bench_clearance_command.h"
 #include "app/bench_ik_command.h"
 #include "app/model_command.h"
-#include "app/plan_command.h"
+#include "app/bench_plan_command.h"
 #include "app/report.h"
 #include "app/run_command.h"
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
 #include "ik/robot_model.h"
+#include "planner/value_range.h"
 
 namespace {
 
-void AddRobotOptions(CLI::App* cmd, srsplan::app::RobotArgs* robot) {
+// A flag checked against the range of the scenario key it stands for (the same message).
+CLI::Validator InRange(const srsplan::planner::ValueRange& range) {
+  return CLI::Validator(
+      [&range](std::string& text) {
+        const auto parsed = range.Parse(text);
+        return parsed.value ? std::string() : parsed.error;
+      },
+      range.Text());
+}
+
+void AddRobotOptions(CLI::App* cmd, srsplan::scenario::RobotArgs* robot) {
   cmd->add_option("--urdf", robot->urdf, "Robot URDF (default: the bundled LBR iiwa 14 R820)");
   cmd->add_option("--base", robot->base_link, "Base link of the chain (default: the URDF's root)");
   cmd->add_option("--tip", robot->tip_link, "Tip link of the chain (default: the single leaf)");
@@ -26,7 +38,7 @@ void AddRobotOptions(CLI::App* cmd, srsplan::app::RobotArgs* robot) {
                   "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
   cmd->add_option("--srs-tolerance-mm", robot->srs_tolerance_mm,
                   "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(srsplan::planner::kSrsToleranceMmRange))
       ->capture_default_str();
 }
 
@@ -82,14 +94,18 @@ int main(int argc, char** argv) {
 
   srsplan::app::BenchPlanArgs bench_plan;
   CLI::App* bench_plan_cmd = bench->add_subcommand(
-      "plan", "Every space x planner on a plan scenario, N seeded runs each (success, times, length, |F|)");
+      "plan", "A plan scenario's request, N seeded runs per planner x space (success, times, length, |F|)");
   bench_plan_cmd->add_option("scenario", bench_plan.scenario, "Scenario file with task kind plan")->required();
-  bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->check(CLI::PositiveNumber)->capture_default_str();
+  bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->capture_default_str();
   bench_plan_cmd->add_option("--rrtconnect-runs", bench_plan.rrtconnect_runs, "RRTConnect's runs (default: --runs)");
-  bench_plan_cmd->add_option("--projections", bench_plan.projections, "Comma-separated projections (default: all)");
+  bench_plan_cmd->add_option("--projections", bench_plan.projections,
+                             "Comma-separated projections, or all (default: the file's task.projections)");
   bench_plan_cmd->add_option("--planners", bench_plan.planners,
-                             "Comma-separated OMPL planners (default: the feasibility planners; AITstar on request)");
-  bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s, "Time limit per run in s (default: the scenario's)");
+                             "Comma-separated OMPL planners, or all (the feasibility planners and AITstar; default: the file's task.planner)");
+  bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s,
+                             "Time limit per run in s (default: the file's task.time_limit_s)");
+  bench_plan_cmd->add_option("--set", bench_plan.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
+      ->allow_extra_args(false);
   bench_plan_cmd->add_option("--json", bench_plan.json_path, "Also write the figures as JSON to this file");
   bench_plan_cmd->add_option("--optimal-times", bench_plan.optimal_times,
                              "Comma-separated budgets (s) of the optimal planner, one cell each (default: --time-limit)");
@@ -101,7 +117,7 @@ int main(int argc, char** argv) {
   bench_plan_cmd->add_flag("--quiet", bench_plan.quiet, "No progress display");
 
   srsplan::app::RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Solve a scenario file's repetitive path with every solver");
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario file: a repetitive path with every solver, or a plan");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (YAML; see scenarios/)")->required();
   run_cmd->add_option("--out", run.out, "Results folder (default: results/<scenario name>)");
   run_cmd->add_option("--solvers", run.solvers, "Comma-separated solver labels (default: the file's)");
@@ -121,7 +137,7 @@ int main(int argc, char** argv) {
                         "Colon-separated folders for package:// URIs, searched before ROS_PACKAGE_PATH");
   model_cmd->add_option("--srs-tolerance-mm", model.robot.srs_tolerance_mm,
                         "How far axes that must meet may miss each other for the arm to count as SRS (mm)")
-      ->check(CLI::PositiveNumber)
+      ->check(InRange(srsplan::planner::kSrsToleranceMmRange))
       ->capture_default_str();
   model_cmd->add_option("--json", model.json_path, "Write the report as JSON to this file (- for standard output)");
 
@@ -145,7 +161,7 @@ int main(int argc, char** argv) {
     if (model_cmd->parsed()) return srsplan::app::RunModel(model);
     if (report_cmd->parsed()) return srsplan::app::RunReport(report_dir);
     if (reference_cmd->parsed()) {
-      std::fputs(srsplan::app::ScenarioReferenceMarkdown().c_str(), stdout);
+      std::fputs(srsplan::scenario::ScenarioReferenceMarkdown().c_str(), stdout);
       return 0;
     }
   } catch (const srsplan::ModelError& e) {

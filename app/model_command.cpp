@@ -9,13 +9,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/atomic_file.h"
+#include "planner/scenario/atomic_file.h"
 #include "ik/package_path.h"
 #include "ik/srs_structure.h"
 #include "scene/mesh_loader.h"
 #include "scene/robot_geometry.h"
 
 namespace srsplan::app {
+
+using namespace srsplan::scenario;  // the scenario library: loading, results files
 
 namespace {
 

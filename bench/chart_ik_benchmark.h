@@ -7,8 +7,12 @@
 
 #include "ik/robot_model.h"
 #include "planner/constrained/tool_constraint.h"
+#include "planner/value_range.h"
 
 namespace srsplan::bench {
+
+/** Chart samples of one measurement (--chart-ik). */
+inline constexpr planner::ValueRange kChartIkSamplesRange{1.0, 1e7, false, true, ""};
 
 /** The cost of one chart state: SrsChart::Solve (SrsSolver::SolveOnBranch) per sample. */
 struct ChartIkTiming {

@@ -5,46 +5,40 @@
 #include <string>
 #include <vector>
 
-#include "ik/robot_model.h"
 #include "planner/constrained/constrained_planner.h"
-#include "scene/obstacle.h"
+#include "planner/run_spec.h"
+#include "planner/value_range.h"
 
 namespace srsplan::bench {
 
-/** A constrained planning case: obstacles, the constraint, start and goal. */
-struct PlanCase {
-  std::string name;
-  std::vector<Obstacle> obstacles;
-  planner::ToolConstraintSpec constraint;
-  Eigen::VectorXd start, goal;
-  std::optional<planner::ToolRegion> region;
-};
+/**
+ * @file
+ * The constrained planning benchmark: a plan run's validated spec (planner::RunSpec of kind plan, from a
+ * scenario file) planned many times, as ompl::tools::Benchmark runs one SimpleSetup: every run plans the
+ * very request `srsplan run` plans (planner::PlanRequestFor: constraint, budgets, clearance margin,
+ * region, simplification, SRS options) in the run's world, varying only the projection, the planner, the
+ * seed and (when asked) the time limit.
+ */
 
-/** The issue's case on the iiwa 14: the tool held pointing down (axis constraint, z along -z of the
- *  base), a wall 0.6 m high between start (tool at y = -0.45 m) and goal (y = +0.45 m) in front of the
- *  robot, tolerance 1e-6. Start and goal are solved by the SRS IK at swivel 0 and checked on the
- *  constraint. Throws std::runtime_error when they cannot be solved (a changed model). */
-PlanCase WallCase(const RobotModel& model, bool with_wall = true);
+/** Seeded runs per cell (--runs, --rrtconnect-runs, --other-runs). */
+inline constexpr planner::ValueRange kPlanRunsRange{1.0, 100000.0, false, true, ""};
 
 /** Options of the plan benchmark. */
 struct PlanBenchmarkOptions {
-  std::vector<planner::Projection> projections;  ///< empty = all
-  std::vector<std::string> planners;              ///< empty = all
+  std::vector<planner::Projection> projections;  ///< empty = the spec's task.projections
+  std::vector<std::string> planners;              ///< empty = the spec's task.planner
   int runs{10};
   /** Runs for RRTConnect when set (the 50); others use `runs`. */
   std::optional<int> rrtconnect_runs;
   /** Runs for the other planners when set (srsplan_plan_benchmark's --other-runs). */
   std::optional<int> other_runs;
-  double time_limit_s{10.0};
+  /** Unset = the spec's task.time_limit_s. */
+  std::optional<double> time_limit_s;
+  /** Seeds first_seed, first_seed + 1, ...; unset = the spec's task.seed. */
+  std::optional<std::uint32_t> first_seed;
   /** The optimal planner (planner::OptimalPlannerNames) runs once per budget here, so that the table
-   *  gives its path length against time; empty = time_limit_s alone. */
+   *  gives its path length against time; empty = the time limit alone. */
   std::vector<double> optimal_time_limits_s;
-  std::uint32_t first_seed{1};
-  bool progress{false};
-  /** The request every run starts from (the scenario's: constraint, ends, margin, motion step, iteration
-   *  cap, simplify, ...); its projection, planner, seed and time limit are set per run. Unset = built
-   *  from the PlanCase. */
-  std::optional<planner::PlanRequest> request;
 };
 
 /** One run of a cell. */
@@ -88,10 +82,18 @@ struct PlanCell {
 /** "RRTConnect", or "AITstar@0.5s" for an optimal planner's cell (its budget). */
 std::string CellPlannerLabel(const PlanCell& cell);
 
-/** Runs every projection x planner cell, seeds first_seed, first_seed + 1, ...; `progress` (when given)
- *  shows the cell and run on one line, rewritten in place. */
-std::vector<PlanCell> RunPlanBenchmark(const RobotModel& model, const CollisionWorld* world, const PlanCase& plan_case,
-                                       const PlanBenchmarkOptions& options, std::ostream* progress);
+/** The time limit and first seed the cells use (the options', else the spec's). */
+double BenchTimeLimit(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
+std::uint32_t BenchFirstSeed(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
 
+/**
+ * Runs every planner x projection cell on `spec` (kind plan), seeds first_seed, first_seed + 1, ...: the
+ * spec is validated, its scene built once (the scene step: the run's world, self-collision as the file
+ * says) and a start, goal or request the planner refuses is refused before the first cell. Throws
+ * planner::RunSpecError naming the field (the caller prefixes the file). Empty planners = the spec's
+ * task.planner. `progress` (when given) shows the cell and run on one line, rewritten in place.
+ */
+std::vector<PlanCell> RunPlanBenchmark(const planner::RunSpec& spec, const PlanBenchmarkOptions& options,
+                                       std::ostream* progress);
 
 }  // namespace srsplan::bench

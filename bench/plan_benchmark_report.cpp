@@ -192,7 +192,7 @@ std::string PlanRunsCsv(const std::vector<PlanCell>& cells) {
 
 std::string PlanBenchmarkJson(const std::vector<PlanCell>& cells, const PlanBenchmarkInfo& info) {
   nlohmann::json j;
-  j["experiment"] = info.experiment;
+  j["scenario"] = info.experiment;
   j["host"] = info.host;
   j["machine"] = info.cpu;
   j["date"] = info.date;
@@ -223,7 +223,7 @@ std::string PlanBenchmarkJson(const std::vector<PlanCell>& cells, const PlanBenc
     }
     arr.push_back({{"planner", c.planner},
                    {"label", CellPlannerLabel(c)},
-                   {"space", planner::to_string(c.projection)},
+                   {"projection", planner::to_string(c.projection)},
                    {"time_limit_s", c.time_limit_s},
                    {"runs", s.runs},
                    {"solved", s.solved},

@@ -62,7 +62,7 @@ struct PlanBenchmarkInfo {
   std::string ompl_version; ///< of the linked OMPL (planner::OmplVersion)
 };
 
-/** {experiment, ..., cells: [{planner, space, time_limit_s, summary..., runs: [...]}]}. */
+/** {scenario (the experiment), ..., cells: [{planner, projection, time_limit_s, summary..., run_records: [...]}]}. */
 std::string PlanBenchmarkJson(const std::vector<PlanCell>& cells, const PlanBenchmarkInfo& info);
 
 /**

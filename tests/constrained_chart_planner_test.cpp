@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/plan_benchmark.h"
+#include "plan_fixtures.h"
 #include "ik/srs_solver.h"
 #include "planner/constrained/constrained_planner.h"
 #include "scene/collision_world.h"
@@ -26,7 +26,7 @@ using srsplan::testing::Iiwa;
 using srsplan::testing::IiwaDhForwardKinematics;
 
 struct World {
-  bench::PlanCase plan_case = bench::WallCase(Iiwa());
+  srsplan::testing::PlanCase plan_case = srsplan::testing::WallCase(Iiwa());
   RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   CollisionWorld world{Iiwa(), geometry, plan_case.obstacles};
 };

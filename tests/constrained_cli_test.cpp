@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "scene/collision_world.h"
 #include "scene/motion_check.h"
 #include "scene/robot_geometry.h"
@@ -68,8 +68,8 @@ TEST(PlanScenarios, EachIsSolvedAndEveryInterpolatedStateHoldsTheConstraint) {
                                                 "' --set task.projections=[srs] --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
-    ASSERT_TRUE(metrics["projections"]["srs"]["solved"].get<bool>()) << metrics.dump(2);
-    EXPECT_LE(metrics["projections"]["srs"]["max_violation"].get<double>(), 1e-6);
+    ASSERT_TRUE(metrics["solvers"]["srs"]["solved"].get<bool>()) << metrics.dump(2);
+    EXPECT_LE(metrics["solvers"]["srs"]["max_violation"].get<double>(), 1e-6);
     const auto path = Trajectory(dir / "out/trajectory_srs.csv");
     ASSERT_GE(path.size(), 2u);
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -119,21 +119,21 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
                                                 "' --set task.projections=[srs_chart] --set task.max_iterations=200000 --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
-    ASSERT_TRUE(metrics["projections"]["srs_chart"]["solved"].get<bool>()) << metrics.dump(2);
-    EXPECT_LE(metrics["projections"]["srs_chart"]["max_violation"].get<double>(), 1e-9);
+    ASSERT_TRUE(metrics["solvers"]["srs_chart"]["solved"].get<bool>()) << metrics.dump(2);
+    EXPECT_LE(metrics["solvers"]["srs_chart"]["max_violation"].get<double>(), 1e-9);
     const auto path = Trajectory(dir / "out/trajectory_srs_chart.csv");
     ASSERT_GE(path.size(), 2u);
     // The scene's own collision world, from the scenario file, and its motion check at the motion step.
-    const app::ScenarioPlan plan = app::LoadScenarioPlan(Scenario(c.scenario));
-    const app::Scenario& s = plan.runs.front();
+    const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(c.scenario));
+    const scenario::Scenario& s = plan.runs.front();
     const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
     const CollisionWorld world(*s.model, geometry, s.spec.scene->obstacles, s.spec.scene->world);
     auto ws = world.MakeWorkspace();
     MotionCheckOptions motion;
-    motion.max_step_rad = s.plan->request.motion_step_rad;
+    motion.max_step_rad = s.spec.plan->request.motion_step_rad;
     MotionCheckResult checked;
     ClearanceResult clearance;
-    EXPECT_LT((path.front() - s.plan->request.start).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((path.front() - s.spec.plan->request.start).cwiseAbs().maxCoeff(), 1e-12);
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Eigen::Isometry3d X = IiwaDhForwardKinematics(path[i]) * Eigen::Translation3d(0, 0, c.tool_offset_m);
       EXPECT_LT((X.linear().col(2) - c.axis).norm(), 1e-9) << "state " << i;
