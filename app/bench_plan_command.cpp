@@ -147,7 +147,7 @@ int RunBenchPlan(const BenchPlanArgs& args) {
     WriteFileAtomically((dir / "plan_runs.csv").string(), bench::PlanRunsCsv(cells));
     WriteFileAtomically((dir / "bench_plan.json").string(), bench::PlanBenchmarkJson(cells, info));
     WriteFileAtomically((dir / "ompl_benchmark.log").string(), bench::OmplBenchmarkLog(cells, info));
-    WriteFileAtomically((dir / "plots.gp").string(), bench::PlanBoxPlotScript(s.name));
+    WriteFileAtomically((dir / "plots.gp").string(), bench::PlanBoxPlotScript(s.name, cells));
     const PlotRun p = RunGnuplot(dir);
     staged->Commit();
     std::printf("results: %s\n", staged->target().string().c_str());

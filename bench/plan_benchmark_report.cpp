@@ -298,7 +298,7 @@ std::string OmplBenchmarkLog(const std::vector<PlanCell>& cells, const PlanBench
   return out.str();
 }
 
-std::string PlanBoxPlotScript(const std::string& title) {
+std::string PlanBoxPlotScript(const std::string& title, const std::vector<PlanCell>& cells) {
   std::ostringstream gp;
   gp << "# srsplan bench plan: box plots of every cell (run `gnuplot plots.gp` in this folder).\n"
      << "set datafile separator ','\n"
@@ -310,7 +310,9 @@ std::string PlanBoxPlotScript(const std::string& title) {
      << "set xtics rotate by -40 left noenhanced\n"
      << "set key off\n"
      << "set grid ytics\n"
-     << "set bmargin 10\n";
+     << "set bmargin 10\n"
+     // One box per cell at x = 1, 2, ...: gnuplot cannot find the range of a factor column itself.
+     << "set xrange [0.5:" << cells.size() << ".5]\n";
   const struct {
     const char* name;
     const char* ylabel;

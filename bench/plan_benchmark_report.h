@@ -80,7 +80,7 @@ std::string OmplBenchmarkLog(const std::vector<PlanCell>& cells, const PlanBench
 
 /** A gnuplot script (run in the folder holding plan_runs.csv from PlanRunsCsv) drawing Planner Arena
  *  style box plots of the planning times (log scale, every run) and of the path lengths (solved runs),
- *  one box per cell: plan_times and path_lengths, each as PNG and SVG. */
-std::string PlanBoxPlotScript(const std::string& title);
+ *  one box per cell of `cells` (in their order): plan_times and path_lengths, each as PNG and SVG. */
+std::string PlanBoxPlotScript(const std::string& title, const std::vector<PlanCell>& cells);
 
 }  // namespace srsplan::bench

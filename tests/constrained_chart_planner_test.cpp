@@ -65,7 +65,9 @@ void ExpectValidWallPath(const PlanRequest& request, const PlanResult& result) {
     EXPECT_TRUE(Iiwa().WithinLimits(q));
     TheWorld().world.Evaluate(q, *ws, &clearance);
     EXPECT_FALSE(clearance.collision);
-    if (i > 0) EXPECT_LE((q - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+    if (i > 0) {
+      EXPECT_LE((q - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+    }
   }
   EXPECT_LE(result.max_violation, 1e-9);
 }

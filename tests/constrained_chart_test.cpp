@@ -114,9 +114,15 @@ TEST(SrsChart, EveryAnsweredStateHoldsItsConstraintAtItsSwivelAndCoordinatesByTh
       ++solved;
       const Eigen::Isometry3d X = IiwaDhForwardKinematics(q) * c.spec.X_TE;
       const Eigen::Vector3d p = X.translation(), z = X.linear().col(2);
-      if (c.spec.axis_B) EXPECT_LT((z - c.spec.axis_B->normalized()).norm(), 1e-9);
-      if (c.spec.orientation_B) EXPECT_LT((X.linear() - *c.spec.orientation_B).norm(), 1e-9);
-      if (c.spec.plane) EXPECT_NEAR((p - c.spec.plane->point_B).dot(c.spec.plane->normal_B.normalized()), 0.0, 1e-9);
+      if (c.spec.axis_B) {
+        EXPECT_LT((z - c.spec.axis_B->normalized()).norm(), 1e-9);
+      }
+      if (c.spec.orientation_B) {
+        EXPECT_LT((X.linear() - *c.spec.orientation_B).norm(), 1e-9);
+      }
+      if (c.spec.plane) {
+        EXPECT_NEAR((p - c.spec.plane->point_B).dot(c.spec.plane->normal_B.normalized()), 0.0, 1e-9);
+      }
       if (c.spec.line) {
         const Eigen::Vector3d d = c.spec.line->direction_B.normalized();
         EXPECT_LT((p - c.spec.line->point_B).cross(d).norm(), 1e-9);

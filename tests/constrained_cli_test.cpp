@@ -137,9 +137,15 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Eigen::Isometry3d X = IiwaDhForwardKinematics(path[i]) * Eigen::Translation3d(0, 0, c.tool_offset_m);
       EXPECT_LT((X.linear().col(2) - c.axis).norm(), 1e-9) << "state " << i;
-      if (c.rotation) EXPECT_LT((X.linear() - *c.rotation).norm(), 1e-9) << "state " << i;
-      if (c.plane_z) EXPECT_NEAR(X.translation().z(), *c.plane_z, 1e-9) << "state " << i;
-      if (c.line) EXPECT_LT((X.translation().head<2>() - *c.line).norm(), 1e-9) << "state " << i;
+      if (c.rotation) {
+        EXPECT_LT((X.linear() - *c.rotation).norm(), 1e-9) << "state " << i;
+      }
+      if (c.plane_z) {
+        EXPECT_NEAR(X.translation().z(), *c.plane_z, 1e-9) << "state " << i;
+      }
+      if (c.line) {
+        EXPECT_LT((X.translation().head<2>() - *c.line).norm(), 1e-9) << "state " << i;
+      }
       EXPECT_TRUE(testing::Iiwa().WithinLimits(path[i])) << "state " << i;
       if (i == 0) {
         world.Evaluate(path[0], *ws, &clearance);
@@ -165,7 +171,7 @@ TEST(PlanScenarios, BadPlanScenariosNameTheFileAndField) {
   };
   const std::vector<Bad> bad = {
       {"planner", ReplaceOnce(base, "planner: RRTConnect", "planner: RRTStar"), "task.planner: expected one of"},
-      {"motion_step", ReplaceOnce(base, "  seed: 1\n", "  seed: 1\n  motion_step_rad: 0\n"), "task.motion_step_rad: expected a positive"},
+      {"motion_step", ReplaceOnce(base, "  seed: 1\n", "  seed: 1\n  motion_step_rad: 0\n"), "task.motion_step_rad: expected at least 0.0001 rad, got 0"},
       {"projection", ReplaceOnce(base, "projections: [srs_chart, srs, newton]", "projections: [srs_chart, gauss]"),
        "task.projections[1]: expected one of"},
       {"start", ReplaceOnce(base, "1.0184791726161775, 2.6135182051634334]", "1.3184791726161775, 2.6135182051634334]"),
