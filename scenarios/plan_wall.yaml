@@ -17,7 +17,7 @@ task:
     axis: [0, 0, -1]
     tolerance: 1.0e-6
   planner: RRTConnect
-  projections: [srs, newton]
+  projections: [srs_chart, srs, newton, atlas, tangent_bundle]
   time_limit_s: 10
   seed: 1
 scene:

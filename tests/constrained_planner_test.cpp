@@ -133,7 +133,7 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerSolvesTheFreeCase) {
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   int solved = 0, refused = 0;
   for (Projection p : AllProjections()) {
-    for (const std::string& name : ConstrainedPlannerNames()) {
+    for (const std::string& name : FeasibilityPlannerNames()) {
       PlanRequest r;
       r.constraint = free_case.constraint;
       r.start = free_case.start;

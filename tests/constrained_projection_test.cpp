@@ -2,10 +2,8 @@
 // model), idempotent, keeping the input's elbow swivel, continuous, failing instead of jumping, and
 // allocation-free per call.
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
@@ -15,19 +13,6 @@
 #include "ik/srs_solver.h"
 #include "planner/constrained/srs_projection.h"
 #include "test_support.h"
-
-// Counts heap allocations while g_count_allocations is set (this test program's global operator new).
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  if (g_count_allocations.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace srsplan::planner {
 namespace {
@@ -132,6 +117,37 @@ TEST(SrsSampler, EverySampleIsOnTheManifoldInsideTheLimits) {
   }
 }
 
+TEST(SrsSampler, SamplesOnABranchKeepItsSignsAndTheSwivelBand) {
+  // The planner's sampler: on the start's branch, swivels within the band (signs of q2, -q4, q6 and the
+  // swivel read off the DH model here).
+  const RobotModel& model = Iiwa();
+  const ToolConstraintFunction f(model, AxisDown());
+  const SrsProjection srs(model, f);
+  auto ws = srs.MakeWorkspace();
+  std::mt19937_64 rng(22);
+  Eigen::VectorXd q(7);
+  for (const std::array<int, 3> signs : {std::array<int, 3>{1, 1, 1}, std::array<int, 3>{1, 1, -1}, std::array<int, 3>{-1, 1, -1}}) {
+    SrsSampleBias bias;
+    bias.branch.sign = signs;
+    bias.swivel_centre_rad = 0.4;
+    bias.swivel_half_width_rad = 0.3;
+    bias.theta_init = Eigen::VectorXd::Zero(7);
+    int solved = 0;
+    for (int k = 0; k < 300; ++k) {
+      if (!srs.SampleOnBranch(Region(), bias, rng, q, ws)) continue;
+      ++solved;
+      SCOPED_TRACE(Reproducer("sample", 22, k, q));
+      EXPECT_LT(OracleViolation(AxisDown(), q), 1e-9);
+      EXPECT_TRUE(model.WithinLimits(q));
+      EXPECT_EQ(q[1] > 0 ? 1 : -1, signs[0]);
+      EXPECT_EQ(-q[3] > 0 ? 1 : -1, signs[1]);
+      EXPECT_EQ(q[5] > 0 ? 1 : -1, signs[2]);
+      EXPECT_LE(std::abs(std::remainder(srsplan::testing::IiwaDhSwivel(q) - 0.4, 2 * M_PI)), 0.3 + 1e-7);
+    }
+    EXPECT_GE(solved, 100);
+  }
+}
+
 TEST(SrsProjection, LandsOnTheManifoldKeepsTheSwivelAndIsIdempotent) {
   const RobotModel& model = Iiwa();
   for (const ToolConstraintSpec& spec : {AxisDown(), OrientationOnLine(), AxisOnPlane()}) {
@@ -233,12 +249,14 @@ TEST(SrsProjection, ProjectionAndSolveFromDoNotAllocate) {
     if (srs.Sample(Region(), rng, q, ws)) inputs.push_back(q + 0.01 * Eigen::VectorXd::Ones(7));
   }
   int projected = 0;
-  g_allocations = 0;
-  g_count_allocations = true;
-  for (auto& x : inputs) projected += srs.Project(x, ws) == ProjectionStatus::kProjected;
-  for (int k = 0; k < 100; ++k) projected += srs.Sample(Region(), rng, q, ws);
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  long allocations = 0;
+  {
+    const srsplan::testing::CountAllocations count;
+    for (auto& x : inputs) projected += srs.Project(x, ws) == ProjectionStatus::kProjected;
+    for (int k = 0; k < 100; ++k) projected += srs.Sample(Region(), rng, q, ws);
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(projected, 150);
 }
 
@@ -263,15 +281,17 @@ TEST(SrsRefinement, ARefinedSolveOnTheOffsetArmDoesNotAllocate) {
   IkResult r;
   solver.Solve(targets[0], seed, ik, *ws, &r);  // sizes r.q
   int solved = 0, stepped = 0;
-  g_allocations = 0;
-  g_count_allocations = true;
-  for (const auto& X : targets) {
-    solver.Solve(X, seed, ik, *ws, &r);
-    solved += r.solved();
-    stepped += SrsSolver::Stats(*ws).refine_steps > 0;
+  long allocations = 0;
+  {
+    const srsplan::testing::CountAllocations count;
+    for (const auto& X : targets) {
+      solver.Solve(X, seed, ik, *ws, &r);
+      solved += r.solved();
+      stepped += SrsSolver::Stats(*ws).refine_steps > 0;
+    }
+    allocations = count.count();
   }
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
   EXPECT_GE(solved, 195);
   EXPECT_GE(stepped, 150);  // the Newton steps ran
 }
