@@ -34,7 +34,46 @@ std::string Vec(const Eigen::Vector3d& v) {
 
 std::vector<double> ToVector(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// The SRS check at `tolerance_mm`; when it fails, `measured` holds the structure measured with the check
+// relaxed to 50 mm (when the chain has the joints for one at all).
+void MeasureSrs(const RobotModel& model, double tolerance_mm, RobotArgsContext context, std::optional<SrsStructure>* srs,
+                std::optional<SrsStructure>* measured, std::string* error) {
+  try {
+    *srs = ExtractSrsStructure(model, 1e-3 * tolerance_mm);
+    *measured = *srs;
+  } catch (const ModelError& e) {
+    *error = e.what() + RobotAdvice(e.kind(), context);
+    try {
+      *measured = ExtractSrsStructure(model, 0.05);
+    } catch (const ModelError&) {
+    }
+  }
+}
+
 }  // namespace
+
+nlohmann::json SrsReportJson(const RobotModel& model, double srs_tolerance_mm, RobotArgsContext context) {
+  std::optional<SrsStructure> srs, measured;
+  std::string srs_error;
+  MeasureSrs(model, srs_tolerance_mm, context, &srs, &measured, &srs_error);
+  nlohmann::json s;
+  s["is_srs"] = srs.has_value();
+  s["tolerance_mm"] = srs_tolerance_mm;
+  s["error"] = srs ? nlohmann::json(nullptr) : nlohmann::json(srs_error);
+  if (measured) {
+    s["lengths_m"] = {measured->l1, measured->l2, measured->l3, measured->l4};
+    s["sign"] = std::vector<double>(measured->sign.begin(), measured->sign.end());
+    s["offsets_mm"] = {{"shoulder", 1e3 * measured->shoulder_offset_m},
+                       {"elbow", 1e3 * measured->elbow_offset_m},
+                       {"wrist", 1e3 * measured->wrist_offset_m},
+                       {"straight", 1e3 * measured->straight_offset_m},
+                       {"max", 1e3 * measured->max_offset_m}};
+    const Eigen::Quaterniond q(measured->X_BC.linear());
+    s["paper_frame"] = {{"position_m", ToVector(measured->X_BC.translation())},
+                        {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+  }
+  return s;
+}
 
 int RunModel(const ModelArgs& args) {
   // Every mesh is reported, missing ones included: load without the mesh check, then resolve each.
@@ -56,19 +95,9 @@ int RunModel(const ModelArgs& args) {
 
   // The SRS check at the user's tolerance; when it fails on offsets, the offsets measured with the check
   // relaxed to 50 mm say by how much.
-  const double tol_m = 1e-3 * args.robot.srs_tolerance_mm;
   std::optional<SrsStructure> srs, measured;
   std::string srs_error;
-  try {
-    srs = ExtractSrsStructure(model, tol_m);
-    measured = srs;
-  } catch (const ModelError& e) {
-    srs_error = e.what() + RobotAdvice(e.kind(), RobotArgsContext::kCommandLine);
-    try {
-      measured = ExtractSrsStructure(model, 0.05);
-    } catch (const ModelError&) {
-    }
-  }
+  MeasureSrs(model, args.robot.srs_tolerance_mm, RobotArgsContext::kCommandLine, &srs, &measured, &srs_error);
 
   std::vector<MeshReport> meshes;
   int broken = 0;
@@ -120,23 +149,7 @@ int RunModel(const ModelArgs& args) {
                              {"velocity", joint.velocity_rad_s},
                              {"effort", joint.effort_nm}});
     }
-    nlohmann::json s;
-    s["is_srs"] = srs.has_value();
-    s["tolerance_mm"] = args.robot.srs_tolerance_mm;
-    s["error"] = srs ? nlohmann::json(nullptr) : nlohmann::json(srs_error);
-    if (measured) {
-      s["lengths_m"] = {measured->l1, measured->l2, measured->l3, measured->l4};
-      s["sign"] = std::vector<double>(measured->sign.begin(), measured->sign.end());
-      s["offsets_mm"] = {{"shoulder", 1e3 * measured->shoulder_offset_m},
-                         {"elbow", 1e3 * measured->elbow_offset_m},
-                         {"wrist", 1e3 * measured->wrist_offset_m},
-                         {"straight", 1e3 * measured->straight_offset_m},
-                         {"max", 1e3 * measured->max_offset_m}};
-      const Eigen::Quaterniond q(measured->X_BC.linear());
-      s["paper_frame"] = {{"position_m", ToVector(measured->X_BC.translation())},
-                          {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-    }
-    j["srs"] = s;
+    j["srs"] = SrsReportJson(model, args.robot.srs_tolerance_mm, RobotArgsContext::kCommandLine);
     j["capsules"] = nlohmann::json::array();
     if (geometry) {
       for (const auto& l : geometry->links()) {

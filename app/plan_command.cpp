@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -185,26 +186,26 @@ double Quantile(std::vector<double> v, double p) {
 
 }  // namespace
 
-int RunPlanScenario(const Scenario& s, const RunArgs& args) {
-  const planner::PlanTaskSpec task = ResolvedTask(s);
+PlanRun ExecutePlanRun(const Scenario& s, const RunRequest& request) {
+  PlanRun run;
+  run.task = ResolvedTask(s);
+  const planner::PlanTaskSpec& task = run.task;
   const SceneWorld w = MakeWorld(s);
   const planner::ConstrainedPlanner cp(*s.model, w.world.get());
   const planner::ToolConstraintFunction f(*s.model, task.request.constraint);
-  const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
 
-  std::vector<std::pair<std::string, planner::PlanResult>> results;
+  auto& results = run.results;
   for (planner::Projection p : task.projections) {
-    planner::PlanRequest request = task.request;
-    request.projection = p;
-    if (show_progress) std::fprintf(stderr, "planning with %s ...\n", planner::to_string(p));
-    planner::PlanResult r = cp.Plan(request);
+    planner::PlanRequest plan_request = task.request;
+    plan_request.projection = p;
+    if (request.progress) std::fprintf(stderr, "planning with %s ...\n", planner::to_string(p));
+    planner::PlanResult r = cp.Plan(plan_request);
     ThrowIfBadEnds(s, r);
     results.emplace_back(planner::to_string(p), std::move(r));
   }
 
-  const std::string out = args.out.empty() ? (fs::path("results") / s.name).string() : args.out;
-  StagedDirectory staged(out, args.force);
-  const fs::path dir = staged.path();
+  std::optional<StagedDirectory> staged;
+  if (!request.out.empty()) staged.emplace(request.out, request.force);
   nlohmann::json j;
   j["scenario"] = s.name;
   j["description"] = s.description;
@@ -224,7 +225,7 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
   nlohmann::json runs = nlohmann::json::object();
   std::vector<std::string> labels;
   for (const auto& [label, r] : results) {
-    WriteFileAtomically((dir / ("trajectory_" + label + ".csv")).string(), TrajectoryCsv(f, r));
+    if (staged) WriteFileAtomically((staged->path() / ("trajectory_" + label + ".csv")).string(), TrajectoryCsv(f, r));
     if (r.solved()) labels.push_back(label);
     runs[label] = {
         {"status", planner::to_string(r.status)},
@@ -253,38 +254,44 @@ int RunPlanScenario(const Scenario& s, const RunArgs& args) {
   }
   j["projections"] = runs;
   if (s.spec.scene) j["scene"] = SceneJson(*s.spec.scene, *w.geometry);  // as a run's: the report draws it
+  run.json = j;
+  if (!staged) return run;
+  const fs::path dir = staged->path();
   WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
   const std::vector<Obstacle> none;
   const auto& obstacles = s.spec.scene ? s.spec.scene->obstacles : none;
   WriteFileAtomically((dir / "obstacles_xy.csv").string(), ObstacleEdgesCsv(obstacles, 0, 1, "x_m,y_m"));
   WriteFileAtomically((dir / "obstacles_xz.csv").string(), ObstacleEdgesCsv(obstacles, 0, 2, "x_m,z_m"));
-  std::string warning;
   if (s.plots && !labels.empty()) {
     WriteFileAtomically((dir / "plots.gp").string(), PlanPlotScript(s.name, labels));
     const PlotRun p = RunGnuplot(dir);
-    if (!p.ok) warning = p.message;
+    if (!p.ok) run.warnings.push_back(p.message);
   }
   // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
   try {
     WriteReport(dir);
   } catch (const std::exception& e) {
-    warning += (warning.empty() ? "" : "; ") + std::string("no report.html: ") + e.what();
+    run.warnings.push_back(std::string("no report.html: ") + e.what());
   }
-  staged.Commit();
+  staged->Commit();
+  run.target = staged->target().string();
+  return run;
+}
 
+void PrintPlanRun(const Scenario& s, const PlanRun& run) {
+  const planner::PlanTaskSpec& task = run.task;
   std::printf("scenario %s (%s): plan, %s, seed %u, tolerance %g\n", s.name.c_str(), s.file.c_str(),
               task.request.planner.c_str(), task.request.seed, task.request.constraint.tolerance);
   std::printf("%-15s %-12s %10s %7s %10s %11s %10s %12s %10s\n", "projection", "status", "plan_s", "states",
               "max_|F|", "min_clear_m", "elbow_rad", "proj_med_us", "joint_rad");
-  for (const auto& [label, r] : results) {
+  for (const auto& [label, r] : run.results) {
     std::printf("%-15s %-12s %10.4f %7zu %10.2e %11.4f %10.3f %12.2f %10.3f\n", label.c_str(), planner::to_string(r.status),
                 r.timings.planning_s, r.path.size(), r.max_violation, r.solved() ? r.min_clearance_m : 0.0,
                 r.elbow_travel_rad, r.projection.call_us.empty() ? 0.0 : Quantile(r.projection.call_us, 0.5),
                 r.joint_length_rad);
   }
-  std::printf("results: %s\n", staged.target().string().c_str());
-  if (!warning.empty()) std::fprintf(stderr, "srsplan: warning: %s\n", warning.c_str());
-  return 0;
+  std::printf("results: %s\n", run.target.c_str());
+  for (const auto& w : run.warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
 }
 
 int RunBenchPlan(const BenchPlanArgs& args) {

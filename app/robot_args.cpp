@@ -5,17 +5,21 @@
 namespace srsplan::app {
 
 std::string RobotAdvice(ModelErrorKind kind, RobotArgsContext context) {
-  const bool cli = context == RobotArgsContext::kCommandLine;
+  // The option's name in the user's terms: command line, scenario file, Python keyword.
+  auto name = [context](const char* cli, const char* file, const char* python) {
+    return context == RobotArgsContext::kCommandLine ? cli : context == RobotArgsContext::kScenarioFile ? file : python;
+  };
   switch (kind) {
     case ModelErrorKind::kPackageNotFound:
       return std::string("; add the folder that holds the package to ") +
-             (cli ? "--package-path (colon-separated)" : "robot.package_path (a list of folders)") +
+             name("--package-path (colon-separated)", "robot.package_path (a list of folders)",
+                  "package_path= (a list of folders)") +
              " or to the ROS_PACKAGE_PATH environment variable";
     case ModelErrorKind::kAmbiguousTip:
-      return std::string("; choose one with ") + (cli ? "--tip" : "robot.tip_link");
+      return std::string("; choose one with ") + name("--tip", "robot.tip_link", "tip=");
     case ModelErrorKind::kSrsOffset:
       return std::string("; a description whose axes miss by a fraction of a millimetre can be accepted with ") +
-             (cli ? "--srs-tolerance-mm" : "robot.srs_tolerance_mm") +
+             name("--srs-tolerance-mm", "robot.srs_tolerance_mm", "srs_tolerance_mm=") +
              " (the SRS IK then works on the idealised arm; every answer is still checked by the URDF's FK)";
     case ModelErrorKind::kMeshNotFound:
     case ModelErrorKind::kXacro:

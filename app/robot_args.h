@@ -18,7 +18,7 @@ struct RobotArgs {
 };
 
 /** Where robot options come from, so that advice names the user's own words. */
-enum class RobotArgsContext { kCommandLine, kScenarioFile };
+enum class RobotArgsContext { kCommandLine, kScenarioFile, kPython };
 
 /** Loads the robot named by the arguments. Throws ModelError naming the file; where the user can fix
  *  the problem with an option (a package path, a tip link) the message says which, in `context`'s

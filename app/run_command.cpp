@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <optional>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -77,7 +78,7 @@ planner::RunResults Solve(const Scenario& s, bool show_progress) {
   try {
     return planner::RunPipeline(s.spec, planner::DefaultRunSteps(), progress);
   } catch (const planner::RunSpecError& e) {
-    throw ScenarioError(s.file + ": " + e.field() + ": " + e.what());
+    throw ScenarioError(s.file, e.field(), e.what());
   }
 }
 
@@ -153,19 +154,10 @@ void PrintSimulationTable(const planner::RunResults& results) {
   }
 }
 
-// Writes one run's files into `dir` and returns its metrics.json object.
-nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, const fs::path& dir,
-                        const std::string& machine) {
+// One run's metrics.json object.
+nlohmann::json RunMetricsJson(const Scenario& s, const planner::RunResults& results, const std::string& machine) {
   const auto& outcomes = results.solvers;
   const planner::CartesianPath& path = results.path;
-  fs::create_directories(dir);
-  for (const auto& o : outcomes) {
-    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
-    if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
-    if (o.simulation) WriteFileAtomically((dir / ("simulation_" + o.label + ".csv")).string(), SimulationCsv(*o.simulation));
-  }
-  if (s.spec.scene) WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
-  if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
   nlohmann::json j;
   j["scenario"] = s.name;
   j["description"] = s.description;
@@ -200,7 +192,22 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
     }
     j["simulation"] = sim;
   }
-  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
+  return j;
+}
+
+// Writes one run's files (metrics.json = `metrics`) into `dir`.
+void WriteRun(const Scenario& s, const planner::RunResults& results, const nlohmann::json& metrics, const fs::path& dir) {
+  const auto& outcomes = results.solvers;
+  const planner::CartesianPath& path = results.path;
+  fs::create_directories(dir);
+  for (const auto& o : outcomes) {
+    WriteFileAtomically((dir / ("trajectory_" + o.label + ".csv")).string(), TrajectoryCsv(*s.model, path, o));
+    if (o.clearance) WriteFileAtomically((dir / ("clearance_" + o.label + ".csv")).string(), ClearanceCsv(results, o));
+    if (o.simulation) WriteFileAtomically((dir / ("simulation_" + o.label + ".csv")).string(), SimulationCsv(*o.simulation));
+  }
+  if (s.spec.scene) WriteFileAtomically((dir / "scene_topview.csv").string(), SceneTopViewCsv(*s.spec.scene));
+  if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
+  WriteFileAtomically((dir / "metrics.json").string(), metrics.dump(2) + "\n");
   if (s.plots) {
     PlotSpec spec;
     spec.title = s.run_name.empty() ? s.name : s.run_name;
@@ -213,41 +220,43 @@ nlohmann::json WriteRun(const Scenario& s, const planner::RunResults& results, c
     spec.simulation = s.spec.simulate.has_value();
     WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
   }
-  return j;
 }
 
-}  // namespace
-
-int RunScenario(const RunArgs& args) {
-  LoadOptions load;
-  load.set = args.set;
-  load.solvers = SplitSolverLabels(args.solvers);
-  load.simulate = args.simulate;
-  const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  if (!plan.sweep && plan.runs.front().plan) return RunPlanScenario(plan.runs.front(), args);
+// A path scenario or a sweep of them: every run solved, its figures, and its files when request.out is set.
+struct PathRuns {
+  std::vector<planner::RunResults> results;
+  nlohmann::json json;
+  std::string target;
+  std::vector<std::string> warnings;
+};
+PathRuns ExecutePathRuns(const ScenarioPlan& plan, const RunRequest& request) {
   for (const Scenario& s : plan.runs) {
     if (s.plan) throw ScenarioError(s.file + ": task.kind: a sweep cannot run plan scenarios");
   }
-  const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
-  StagedDirectory staged(out, args.force);
-  const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
+  std::optional<StagedDirectory> staged;
+  if (!request.out.empty()) staged.emplace(request.out, request.force);
   const std::string machine = MachineDescription();
 
-  std::vector<planner::RunResults> results;
+  PathRuns out;
   nlohmann::json sweep_runs = nlohmann::json::array();
   std::vector<fs::path> plot_dirs;
   std::vector<fs::path> run_dirs;
   for (const Scenario& s : plan.runs) {
-    results.push_back(Solve(s, show_progress));
-    const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
-    nlohmann::json metrics = WriteRun(s, results.back(), dir, machine);
-    if (s.plots) plot_dirs.push_back(dir);
-    run_dirs.push_back(dir);
+    out.results.push_back(Solve(s, request.progress));
+    nlohmann::json metrics = RunMetricsJson(s, out.results.back(), machine);
+    if (staged) {
+      const fs::path dir = plan.sweep ? staged->path() / s.run_name : staged->path();
+      WriteRun(s, out.results.back(), metrics, dir);
+      if (s.plots) plot_dirs.push_back(dir);
+      run_dirs.push_back(dir);
+    }
     if (plan.sweep) {
       sweep_runs.push_back({{"dir", s.run_name},
                             {"scenario", s.name},
                             {"position_tolerance_m", s.spec.ik.position_tolerance_m},
                             {"solvers", metrics["solvers"]}});
+    } else {
+      out.json = std::move(metrics);
     }
   }
   if (plan.sweep) {
@@ -256,15 +265,16 @@ int RunScenario(const RunArgs& args) {
     j["file"] = plan.file;
     j["machine"] = machine;
     j["runs"] = sweep_runs;
-    WriteFileAtomically((staged.path() / "sweep.json").string(), j.dump(2) + "\n");
+    out.json = j;
+    if (staged) WriteFileAtomically((staged->path() / "sweep.json").string(), j.dump(2) + "\n");
   }
+  if (!staged) return out;
 
-  std::vector<std::string> warnings;
   for (const auto& dir : plot_dirs) {
     const PlotRun p = RunGnuplot(dir);
     if (!p.ok) {
       const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
-      warnings.push_back(p.message + (p.ran ? where : ""));
+      out.warnings.push_back(p.message + (p.ran ? where : ""));
       if (!p.ran) break;  // not installed: one warning is enough
     }
   }
@@ -273,21 +283,68 @@ int RunScenario(const RunArgs& args) {
     try {
       WriteReport(dir);
     } catch (const std::exception& e) {
-      warnings.push_back(std::string("no report.html: ") + e.what());
+      out.warnings.push_back(std::string("no report.html: ") + e.what());
     }
   }
-  staged.Commit();
+  staged->Commit();
+  out.target = staged->target().string();
+  return out;
+}
+
+LoadOptions ToLoadOptions(const RunRequest& request) {
+  LoadOptions load;
+  load.set = request.set;
+  load.solvers = request.solvers;
+  load.simulate = request.simulate;
+  return load;
+}
+
+}  // namespace
+
+RunOutput RunScenarioFile(const RunRequest& request) {
+  const ScenarioPlan plan = LoadScenarioPlan(request.scenario, ToLoadOptions(request));
+  RunOutput out;
+  if (!plan.sweep && plan.runs.front().plan) {
+    PlanRun run = ExecutePlanRun(plan.runs.front(), request);
+    out.results = std::move(run.json);
+    out.folder = run.target;
+    out.warnings = std::move(run.warnings);
+    return out;
+  }
+  PathRuns runs = ExecutePathRuns(plan, request);
+  out.results = std::move(runs.json);
+  out.folder = runs.target;
+  out.warnings = std::move(runs.warnings);
+  return out;
+}
+
+int RunScenario(const RunArgs& args) {
+  RunRequest request;
+  request.scenario = args.scenario;
+  request.solvers = SplitSolverLabels(args.solvers);
+  request.set = args.set;
+  request.simulate = args.simulate;
+  request.force = args.force;
+  request.progress = !args.quiet && ::isatty(STDERR_FILENO);
+  const ScenarioPlan plan = LoadScenarioPlan(args.scenario, ToLoadOptions(request));
+  request.out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
+  if (!plan.sweep && plan.runs.front().plan) {
+    const PlanRun run = ExecutePlanRun(plan.runs.front(), request);
+    PrintPlanRun(plan.runs.front(), run);
+    return 0;
+  }
+  const PathRuns runs = ExecutePathRuns(plan, request);
 
   std::printf("scenario %s (%s)\n", plan.name.c_str(), plan.file.c_str());
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     const Scenario& s = plan.runs[i];
     const std::string name = s.run_name.empty() ? s.name : s.run_name;
-    PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
-    PrintClearanceTable(results[i]);
-    PrintSimulationTable(results[i]);
+    PrintTable(name + ": " + Describe(s, runs.results[i].path), runs.results[i].solvers);
+    PrintClearanceTable(runs.results[i]);
+    PrintSimulationTable(runs.results[i]);
   }
-  std::printf("results: %s\n", staged.target().string().c_str());
-  for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
+  std::printf("results: %s\n", runs.target.c_str());
+  for (const auto& w : runs.warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
   return 0;
 }
 

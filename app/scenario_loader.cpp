@@ -1368,6 +1368,36 @@ ScenarioPlan LoadScenarioPlan(const std::string& path, const LoadOptions& option
   return plan;
 }
 
+SolverOptions ParseSolverOptions(const RobotModel& model, double srs_tolerance_m, const std::string& name,
+                                 const std::string& options_yaml, const std::string& tolerances_yaml,
+                                 const std::string& source) {
+  const Doc doc(source);
+  auto load = [&](const std::string& text, const std::string& field) {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      doc.Fail(field, "malformed: " + e.msg);
+    }
+  };
+  const YAML::Node options = load(options_yaml, "");
+  const YAML::Node tolerances = load(tolerances_yaml, "tolerances");
+  if (!FindSolver(name)) doc.Fail("", "unknown solver '" + name + "' (expected one of: " + SolverNameList() + ")");
+  if (Has(options, "solver")) doc.Fail("solver", "not an option here (the solver is named by its name)");
+  Ctx ctx{doc, &model, std::nullopt, ""};
+  try {
+    ctx.srs = ExtractSrsStructure(model, srs_tolerance_m);
+  } catch (const ModelError& e) {
+    ctx.srs_error = e.what();
+  }
+  Scenario s;
+  RunBuild b;
+  b.s = &s;
+  if (!tolerances.IsNull()) TolerancesSection().Read(ctx, tolerances, "tolerances", &b);
+  SolverOptions out{ParseSolver(ctx, name, options, "", s.spec.ik, srs_tolerance_m), s.spec.ik};
+  if (out.entry.q0_auto) doc.Fail("q0", "auto needs a scene (it maximises the clearance of a scenario's path); give a joint list");
+  return out;
+}
+
 std::string ScenarioReferenceMarkdown() {
   std::vector<Row> rows;
   for (const auto& f : TopSection().fields) {

@@ -66,6 +66,25 @@ struct LoadOptions {
 /** Loads, validates and resolves `path` (robot loaded, joints mapped). Throws ScenarioError. */
 ScenarioPlan LoadScenarioPlan(const std::string& path, const LoadOptions& options = {});
 
+/** A solver entry and its tolerances, read from options given outside a file. */
+struct SolverOptions {
+  planner::SolverRunSpec entry;
+  IkOptions ik;
+};
+
+/**
+ * One solver entry given outside a scenario file (the Python module's make_solver keywords), read by the
+ * same field table as an entry of a file's `solvers:` map: `options_yaml` is the entry's map in YAML (or
+ * JSON) text, `name` the registered solver, `tolerances_yaml` a map read as a file's `tolerances:`
+ * section (its position_m also the SRS IK's default epsilon_tol_m, as in a file), `srs_tolerance_m`
+ * stands for robot.srs_tolerance_mm. Errors are the file's, with `source` for the file and the option
+ * for the field (`make_solver('srs'): eps1: expected a positive number, got -1`); `solver` (the name is
+ * given apart) and `q0: auto` (it needs a scene) are refused. Throws ScenarioError.
+ */
+SolverOptions ParseSolverOptions(const RobotModel& model, double srs_tolerance_m, const std::string& name,
+                                 const std::string& options_yaml, const std::string& tolerances_yaml,
+                                 const std::string& source);
+
 /** The reference of every scenario field, as the README's "Scenario file reference" shows it (Markdown
  *  tables generated from the field table). */
 std::string ScenarioReferenceMarkdown();

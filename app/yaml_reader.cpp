@@ -17,7 +17,7 @@ namespace srsplan::app::internal {
 namespace fs = std::filesystem;
 
 void Doc::Fail(const std::string& field, const std::string& what) const {
-  throw ScenarioError(file_ + ": " + (field.empty() ? "" : field + ": ") + what);
+  throw ScenarioError(file_, field, what);
 }
 
 std::string Doc::Resolve(const std::string& p) const {
