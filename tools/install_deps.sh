@@ -23,6 +23,11 @@ packages=(
   libjs-three                       # three.js, inlined into report.html (the 3D replay)
   chromium                          # headless browser of the report's CTest (tests/report_browser_test.cpp)
   libpng-dev                        # that test decodes chromium's screenshot
+  pybind11-dev python3-dev          # the Python module (python/), built for Debian's /usr/bin/python3
+  python3-numpy                     # its arrays
+  python3-yaml                      # sweep files (python3 -m srsplan.sweep)
+  python3-distributed python3-tqdm  # sweeps on Dask (local or a cluster), their progress bar
+  python3-pytest                    # the module's tests (run by CTest)
 )
 
 missing=()

@@ -6,6 +6,7 @@ import csv
 import json
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -92,6 +93,17 @@ def cluster(tmp_path):
     c.stop()
 
 
+@pytest.fixture(scope="module")
+def shared_cluster(tmp_path_factory):
+    """A scheduler and two workers for the tests that kill none."""
+    c = Cluster(tmp_path_factory.mktemp("cluster"))
+    c.add_worker()
+    c.add_worker()
+    c.wait_for_workers(2)
+    yield c
+    c.stop()
+
+
 def run_module(*args):
     return subprocess.run([PYTHON, "-m", "srsplan.sweep", *map(str, args)], capture_output=True, text=True, env=env())
 
@@ -106,13 +118,19 @@ def table(out):
 
 
 @pytest.fixture(scope="module")
-def one_worker_table(tmp_path_factory):
+def one_worker(tmp_path_factory):
+    """The sweep on a 1-worker LocalCluster: its folder and table (the reference of the other runs)."""
     tmp = tmp_path_factory.mktemp("one")
     r = run_module(write_sweep(tmp), "--out", tmp / "out", "--workers", "1")
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""  # quiet in a pipe
     assert f"{CELLS} cells, {CELLS} run, 0 finished before, 0 failed" in r.stdout
-    return table(tmp / "out")
+    return tmp / "out", table(tmp / "out")
+
+
+@pytest.fixture(scope="module")
+def one_worker_table(one_worker):
+    return one_worker[1]
 
 
 def test_the_cells_are_the_grid(tmp_path):
@@ -137,26 +155,14 @@ def test_one_worker_table_holds_the_runs(one_worker_table):
             assert float(r[drift]) <= 1e-9  # the SRS IK returns to its start
 
 
-def test_two_workers_give_the_same_table(tmp_path, cluster, one_worker_table):
-    cluster.add_worker()
+def test_two_workers_with_one_killed_mid_sweep_give_the_same_table(tmp_path, cluster, one_worker_table):
+    first = cluster.add_worker()
     cluster.add_worker()
     cluster.wait_for_workers(2)
     out = tmp_path / "out"
-    r = run_module(write_sweep(tmp_path), "--out", out, "--scheduler", cluster.address)
-    assert r.returncode == 0, r.stderr
-    assert table(out) == one_worker_table
-    cells = json.loads((out / "sweep.json").read_text())["cells"]
-    for c in cells:  # every cell a normal results folder, its metrics in sweep.json
-        assert json.loads((out / "cells" / c["id"] / "metrics.json").read_text()) == c["results"]
-
-
-def test_a_worker_killed_mid_sweep_loses_no_cell(tmp_path, cluster, one_worker_table):
-    first = cluster.add_worker()
-    cluster.wait_for_workers(1)
-    out = tmp_path / "out"
     proc = subprocess.Popen([PYTHON, "-m", "srsplan.sweep", str(write_sweep(tmp_path)), "--out", str(out), "--scheduler",
                              cluster.address], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env())
-    # One worker takes the cells one at a time: once one is finished, kill it.
+    # Once a cell is finished, kill one of the two workers: its running and queued cells go to the other.
     cells = out / "cells"
     deadline = time.monotonic() + START_CAP_S
     while time.monotonic() < deadline and not list(cells.glob("*/metrics.json")):
@@ -165,36 +171,37 @@ def test_a_worker_killed_mid_sweep_loses_no_cell(tmp_path, cluster, one_worker_t
     first.send_signal(signal.SIGKILL)
     first.wait()
     assert 1 <= done_before_kill < CELLS
-    cluster.add_worker()
-    cluster.add_worker()
     stdout, stderr = proc.communicate(timeout=600)
     assert proc.returncode == 0, stderr
+    assert f"{CELLS} cells, {CELLS} run, 0 finished before, 0 failed" in stdout
     assert table(out) == one_worker_table
-    assert list(cells.glob(".*")) == []  # the killed worker's staging folder is gone
+    assert list(cells.glob(".*")) == []  # a killed worker's staging folder is removed
+    for c in json.loads((out / "sweep.json").read_text())["cells"]:  # every cell a normal results folder
+        assert json.loads((cells / c["id"] / "metrics.json").read_text()) == c["results"]
 
 
-def test_resume_skips_finished_cells(tmp_path, one_worker_table):
+def test_resume_skips_finished_cells(tmp_path, one_worker, shared_cluster):
     out = tmp_path / "out"
-    path = write_sweep(tmp_path)
-    assert run_module(path, "--out", out, "--workers", "1").returncode == 0
+    shutil.copytree(one_worker[0], out)
     ids = [c["id"] for c in json.loads((out / "sweep.json").read_text())["cells"]]
     kept = out / "cells" / ids[0] / "metrics.json"
     stamp = kept.stat().st_mtime_ns
     for i in (2, 5, 11):
-        subprocess.run(["rm", "-r", str(out / "cells" / ids[i])], check=True)
-    r = run_module(path, "--out", out, "--workers", "1")
+        shutil.rmtree(out / "cells" / ids[i])
+    (out / "sweep.csv").unlink()
+    r = run_module(write_sweep(tmp_path), "--out", out, "--scheduler", shared_cluster.address)
     assert r.returncode == 0, r.stderr
     assert f"{CELLS} cells, 3 run, 9 finished before, 0 failed" in r.stdout
     assert kept.stat().st_mtime_ns == stamp
-    assert table(out) == one_worker_table
+    assert table(out) == one_worker[1]
 
 
-def test_a_failing_cell_is_recorded_and_the_others_go_on(tmp_path):
-    text = SWEEP.replace("task.radius_m: [0.1, 0.14]", "task.radius_m: [0.1, -1]")
+def test_a_failing_cell_is_recorded_and_the_others_go_on(tmp_path, shared_cluster):
+    text = SWEEP.replace("task.radius_m: [0.1, 0.14]", "task.radius_m: [0.1, -1]").replace("[6, 8, 10]", "[6]")
     out = tmp_path / "out"
-    r = run_module(write_sweep(tmp_path, text), "--out", out, "--workers", "1")
+    r = run_module(write_sweep(tmp_path, text), "--out", out, "--scheduler", shared_cluster.address)
     assert r.returncode == 1
-    assert f"{CELLS} cells, 6 run, 0 finished before, 6 failed" in r.stdout
+    assert "4 cells, 2 run, 0 finished before, 2 failed" in r.stdout
     rows = list(csv.DictReader(open(out / "sweep.csv")))
     for row in rows:
         if row["task.radius_m"] == "-1":
