@@ -56,14 +56,15 @@ endforeach()
 add_custom_target(srsplan_python_files ALL DEPENDS ${copied})
 add_dependencies(srsplan_python srsplan_python_files)
 
-# `cmake --install`: into the interpreter's site-packages under the install prefix (Debian's
-# /usr/local/lib/python3.X/dist-packages for the default prefix).
+# `cmake --install`: into the interpreter's site-packages under the install prefix, relative to it so that
+# `cmake --install build --prefix DIR` works too: lib/python3.X/dist-packages on Debian (its interpreter
+# reads /usr/local/lib/python3.X/dist-packages), lib/python3.X/site-packages elsewhere.
 execute_process(
   COMMAND ${Python_EXECUTABLE} -c
-          "import sys, sysconfig; p = sys.argv[1]; s = 'posix_local' if p == '/usr/local' and 'posix_local' in sysconfig.get_scheme_names() else 'posix_prefix'; v = {'base': '/usr' if s == 'posix_local' else p, 'platbase': '/usr' if s == 'posix_local' else p}; print(sysconfig.get_path('platlib', s, v))"
-          ${CMAKE_INSTALL_PREFIX}
+          "import sysconfig; d = 'dist-packages' if 'posix_local' in sysconfig.get_scheme_names() else 'site-packages'; print('lib/python%d.%d/%s' % (*__import__('sys').version_info[:2], d))"
   OUTPUT_VARIABLE SRSPLAN_DEFAULT_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(SRSPLAN_PYTHON_INSTALL_DIR ${SRSPLAN_DEFAULT_PYTHON_INSTALL_DIR} CACHE PATH "Where cmake --install puts the srsplan package")
+set(SRSPLAN_PYTHON_INSTALL_DIR ${SRSPLAN_DEFAULT_PYTHON_INSTALL_DIR} CACHE STRING
+    "Where cmake --install puts the srsplan package (relative to the install prefix, or absolute)")
 install(TARGETS srsplan_python LIBRARY DESTINATION ${SRSPLAN_PYTHON_INSTALL_DIR}/srsplan)
 list(TRANSFORM SRSPLAN_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/srsplan/ OUTPUT_VARIABLE installed)
 install(FILES ${installed} DESTINATION ${SRSPLAN_PYTHON_INSTALL_DIR}/srsplan)

@@ -145,6 +145,18 @@ def test_the_cells_are_the_grid(tmp_path):
     assert len({c.id for c in s.cells}) == CELLS
 
 
+def test_seeds_are_one_more_axis(tmp_path):
+    text = SWEEP.replace("solvers: [srs, kdl]\n", "seeds: {field: solvers.tracik.seed, from: 7, count: 3}\n")
+    s = _sweep_file.load(write_sweep(tmp_path, text))
+    assert s.axes == ["task.points_per_cycle", "task.radius_m", "solvers.tracik.seed"]
+    assert len(s.cells) == 18
+    assert [c.params["solvers.tracik.seed"] for c in s.cells[:4]] == [7, 8, 9, 7]
+    assert s.cells[1].overrides[-1] == "solvers.tracik.seed=8" and s.cells[1].solver is None
+    listed = _sweep_file.load(write_sweep(tmp_path, text.replace("from: 7, count: 3", "values: [7, 8, 9]"), "b.yaml"))
+    assert [c.overrides for c in listed.cells] == [c.overrides for c in s.cells]
+    assert [c.id for c in listed.cells] == [c.id for c in s.cells]  # the id is the cell's settings
+
+
 def test_one_worker_table_holds_the_runs(one_worker_table):
     header, rows = one_worker_table[0], one_worker_table[1:]
     assert len(rows) == CELLS and all(r[header.index("status")] == "ok" for r in rows)
