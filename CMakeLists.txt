@@ -13,11 +13,6 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SRSPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRSPLAN_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SRSPLAN_BUILD_PYTHON "Build the Python module (python/: pybind11, Debian's /usr/bin/python3)" ON)
-# The Python module links our static libraries into a shared object: their code must be position
-# independent (Debian's GCC otherwise compiles for PIE executables only).
-if(SRSPLAN_BUILD_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 # Every dependency comes from Debian's archive; a missing one names its package.
 macro(srsplan_require pkg debian)

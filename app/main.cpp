@@ -65,13 +65,19 @@ int main(int argc, char** argv) {
   srsplan::app::BenchClearanceArgs bench_clearance;
   CLI::App* bench_clearance_cmd =
       bench->add_subcommand("clearance", "Each solver's path in random obstacle scenes around a scenario's task");
-  bench_clearance_cmd->add_option("scenario", bench_clearance.scenario, "Scenario file (YAML)")->required();
+  bench_clearance_cmd->add_option("scenario", bench_clearance.scenario, "Scenario file (YAML; not with --merge)");
   bench_clearance_cmd->add_option("--random-obstacles", bench_clearance.scenes, "Random scenes (placements)")
       ->capture_default_str();
   bench_clearance_cmd->add_option("--obstacles-per-scene", bench_clearance.obstacles_per_scene,
                                   "Random obstacles in each scene")
       ->capture_default_str();
   bench_clearance_cmd->add_option("--seed", bench_clearance.seed, "Seed of the placements")->capture_default_str();
+  bench_clearance_cmd->add_option("--first-scene", bench_clearance.first_scene,
+                                  "Measure scenes FIRST.. of the seed's sequence: a part of a larger run (see --merge)")
+      ->capture_default_str();
+  bench_clearance_cmd->add_option("--merge", bench_clearance.merge,
+                                  "Merge the --json files of parts (--first-scene runs) into the whole run's table")
+      ->allow_extra_args(false);
   bench_clearance_cmd->add_option("--solvers", bench_clearance.solvers, "Comma-separated solver labels (default: the file's)");
   bench_clearance_cmd->add_option("--set", bench_clearance.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
       ->allow_extra_args(false);

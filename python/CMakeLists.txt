@@ -25,6 +25,11 @@ endforeach()
 
 set(SRSPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/srsplan)
 
+# The module links our static libraries into a shared object: their code must be position independent
+# (Debian's GCC compiles for PIE executables by default). The executables keep the default flags.
+set_target_properties(srsplan_ik srsplan_scene srsplan_physics srsplan_planner srsplan_constrained srsplan_bench
+                      srsplan_plan_bench srsplan_app_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 pybind11_add_module(srsplan_python MODULE
   src/module.cpp
   src/model_bindings.cpp
@@ -45,7 +50,7 @@ target_link_libraries(srsplan_python PRIVATE srsplan::plan_bench srsplan_app_cor
 srsplan_warnings(srsplan_python)
 
 # The pure-Python files next to the module (copied at build time, so an edit needs no re-configure).
-set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py)
+set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py bench_split.py)
 set(copied)
 foreach(f ${SRSPLAN_PYTHON_FILES})
   add_custom_command(OUTPUT ${SRSPLAN_PYTHON_PACKAGE_DIR}/${f}

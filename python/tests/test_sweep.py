@@ -16,7 +16,7 @@ import pytest
 
 import srsplan
 from srsplan import _sweep_file, sweep
-from conftest import SCENARIOS
+from conftest import SCENARIOS, run_cli
 
 PYTHON = sys.executable
 CELLS = 12
@@ -251,3 +251,53 @@ def test_a_bad_sweep_file_names_the_file_and_field(tmp_path, text, message):
 def test_headline_figures_of_a_plan_and_a_path():
     row = sweep.headline({"solvers": {"srs": {"final_drift_rad": 0.0, "failures": 0, "solve_us": {"mean": 1, "median": 2}}}})
     assert row == {"srs.final_drift_rad": 0.0, "srs.failures": 0, "srs.solve_us_mean": 1, "srs.solve_us_median": 2}
+
+
+PILLAR = SCENARIOS / "screw_near_pillar.yaml"
+BENCH = ["--set", "task.screw_points=40", "--set", "task.reset_points=20", "--solvers", "kdl,srs", "--seed", "3"]
+
+
+def serial_bench_clearance(tmp_path, scenes):
+    out = tmp_path / "serial.json"
+    r = run_cli("bench", "clearance", PILLAR, *BENCH, "--random-obstacles", scenes, "--quiet", "--json", out)
+    assert r.returncode == 0, r.stderr
+    return r.stdout, json.loads(out.read_text())
+
+
+def test_bench_clearance_parts_merge_into_the_serial_table(tmp_path):
+    # The command line's own split: parts by --first-scene, merged by --merge.
+    table_text, serial = serial_bench_clearance(tmp_path, 5)
+    parts = []
+    for first, n in sweep_parts(5, 3):
+        part = tmp_path / f"part{first}.json"
+        r = run_cli("bench", "clearance", PILLAR, *BENCH, "--random-obstacles", n, "--first-scene", first, "--quiet",
+                    "--json", part)
+        assert r.returncode == 0, r.stderr
+        parts += ["--merge", part]
+    merged = tmp_path / "merged.json"
+    r = run_cli("bench", "clearance", *parts[2:], *parts[:2], "--json", merged)  # in any order
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == table_text
+    assert json.loads(merged.read_text())["solvers"] == serial["solvers"]
+    r = run_cli("bench", "clearance", *parts[:2], *parts[4:])  # a gap
+    assert r.returncode == 1 and "without gap or overlap (a part starts at scene 4, expected 2)" in r.stderr
+
+
+def test_bench_clearance_split_over_workers_gives_the_serial_table(tmp_path, shared_cluster):
+    table_text, serial = serial_bench_clearance(tmp_path, 5)
+    out = tmp_path / "split.json"
+    r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "clearance", str(PILLAR), *BENCH, "--random-obstacles", "5",
+                        "--parts", "3", "--scheduler", shared_cluster.address, "--json", str(out)],
+                       capture_output=True, text=True, env=env())
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == table_text
+    split = json.loads(out.read_text())
+    assert split["solvers"] == serial["solvers"] and split["per_scene"] == serial["per_scene"]
+
+
+def sweep_parts(scenes, parts):
+    from srsplan.bench_split import part_ranges
+
+    ranges = part_ranges(scenes, parts)
+    assert sum(n for _, n in ranges) == scenes and [f for f, _ in ranges] == [0, 2, 4]
+    return ranges
