@@ -17,7 +17,10 @@ TRACIK = dict(workers=1, max_work=20000, timeout_ms=600000)
 
 
 def options_for(name):
-    return TRACIK if name.startswith("tracik") else {}
+    if not name.startswith("tracik"):
+        return {}
+    # The types other than Speed spend their whole budget on every target: a smaller one keeps them cheap.
+    return TRACIK if name == "tracik" else {**TRACIK, "max_work": 3000}
 
 
 def reachable(model, chain, rng, count):
