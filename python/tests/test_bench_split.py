@@ -8,15 +8,18 @@ from conftest import SCENARIOS, run_cli
 from dask_cluster import PYTHON, env, shared_cluster  # noqa: F401 (fixture)
 
 
-PILLAR = SCENARIOS / "screw_near_pillar.yaml"
+# The plain screw task: its nearest obstacle is a random one, so every scene has figures of its own.
+SCREW = SCENARIOS / "screw.yaml"
 BENCH = ["--set", "task.screw_points=40", "--set", "task.reset_points=20", "--solvers", "kdl,srs", "--seed", "3"]
 
 
 def serial_bench_clearance(tmp_path, scenes):
     out = tmp_path / "serial.json"
-    r = run_cli("bench", "clearance", PILLAR, *BENCH, "--random-obstacles", scenes, "--quiet", "--json", out)
+    r = run_cli("bench", "clearance", SCREW, *BENCH, "--random-obstacles", scenes, "--quiet", "--json", out)
     assert r.returncode == 0, r.stderr
-    return r.stdout, json.loads(out.read_text())
+    serial = json.loads(out.read_text())
+    assert len(set(serial["per_scene"]["srs"]["min_clearance_m"])) == scenes  # a part of the wrong scenes would differ
+    return r.stdout, serial
 
 
 def test_bench_clearance_parts_merge_into_the_serial_table(tmp_path):
@@ -25,7 +28,7 @@ def test_bench_clearance_parts_merge_into_the_serial_table(tmp_path):
     parts = []
     for first, n in sweep_parts(5, 3):
         part = tmp_path / f"part{first}.json"
-        r = run_cli("bench", "clearance", PILLAR, *BENCH, "--random-obstacles", n, "--first-scene", first, "--quiet",
+        r = run_cli("bench", "clearance", SCREW, *BENCH, "--random-obstacles", n, "--first-scene", first, "--quiet",
                     "--json", part)
         assert r.returncode == 0, r.stderr
         parts += ["--merge", part]
@@ -41,7 +44,7 @@ def test_bench_clearance_parts_merge_into_the_serial_table(tmp_path):
 def test_bench_clearance_split_over_workers_gives_the_serial_table(tmp_path, shared_cluster):
     table_text, serial = serial_bench_clearance(tmp_path, 5)
     out = tmp_path / "split.json"
-    r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "clearance", str(PILLAR), *BENCH, "--random-obstacles", "5",
+    r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "clearance", str(SCREW), *BENCH, "--random-obstacles", "5",
                         "--parts", "3", "--scheduler", shared_cluster.address, "--json", str(out)],
                        capture_output=True, text=True, env=env())
     assert r.returncode == 0, r.stderr

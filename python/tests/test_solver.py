@@ -3,6 +3,7 @@ kinematics (iiwa_oracle), batches equal to single solves whatever the threads, o
 scenario files' field table and messages."""
 
 import re
+import sys
 import threading
 
 import numpy as np
@@ -107,18 +108,33 @@ def test_one_seed_for_all_and_no_seed(model, chain, rng):
 
 
 def test_the_batch_releases_the_gil(model, chain, rng):
-    # While a batch runs on another Python thread this one keeps running Python code: with the GIL held
-    # for the whole batch it could not take a single step until the batch ended.
+    # While a batch runs on another Python thread this one keeps running Python code. With the GIL held
+    # for the whole batch, this thread could run only in the moments before the batch enters C++ (the
+    # switch interval is made tiny: measured, about 20,000 steps of this loop, the same as beside a
+    # GIL-holding builtin of the same length), not during its 20,000 solves (about 2,000,000 steps).
     _, poses = reachable(model, chain, rng, 200)
-    poses = np.repeat(poses, 100, axis=0)  # 20,000 solves
+    poses = np.repeat(poses, 100, axis=0)
     solver = srsplan.make_solver(model, "srs")
-    worker = threading.Thread(target=solver.solve_batch, args=(poses,), kwargs={"threads": 1})
-    worker.start()
-    steps_while_running = 0
-    while worker.is_alive():
-        steps_while_running += 1
-    worker.join()
-    assert steps_while_running > 1000
+    started, done = threading.Event(), threading.Event()
+
+    def work():
+        started.set()
+        solver.solve_batch(poses, threads=1)
+        done.set()
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)
+    try:
+        worker = threading.Thread(target=work)
+        worker.start()
+        started.wait()
+        steps_while_running = 0
+        while not done.is_set():
+            steps_while_running += 1
+        worker.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert steps_while_running > 200_000
 
 
 def file_error(tmp_path, solver_yaml):
