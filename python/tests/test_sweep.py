@@ -2,6 +2,7 @@
 127.0.0.1 started and stopped here; 12 cells of the circle scenario; the table equal to a 1-worker
 LocalCluster run's; a worker killed mid-sweep; resume; a failing cell."""
 
+import csv
 import json
 import shutil
 import signal
