@@ -27,8 +27,8 @@ set(SRSPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/srsplan)
 
 # The module links our static libraries into a shared object: their code must be position independent
 # (Debian's GCC compiles for PIE executables by default). The executables keep the default flags.
-set_target_properties(srsplan_ik srsplan_scene srsplan_physics srsplan_planner srsplan_constrained srsplan_bench
-                      srsplan_plan_bench srsplan_app_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(srsplan_ik srsplan_scene srsplan_physics srsplan_planner srsplan_constrained srsplan_scenario
+                      srsplan_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(srsplan_python MODULE
   src/module.cpp
@@ -43,9 +43,9 @@ set_target_properties(srsplan_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${SRSPLAN_PYTHON_PACKAGE_DIR})
 target_include_directories(srsplan_python PRIVATE ${PROJECT_SOURCE_DIR})
-# srsplan_app_core only for the scenario loader and the results writer (run_bindings.cpp and
-# solver_bindings.cpp's option parsing), until they live in a library below app.
-target_link_libraries(srsplan_python PRIVATE srsplan::plan_bench srsplan_app_core srsplan::ik srsplan::scene
+# The libraries, never app/ (the program's glue): the scenario library reads files and runs them, bench
+# the clearance experiment's parts.
+target_link_libraries(srsplan_python PRIVATE srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
                                              srsplan::planner Threads::Threads)
 srsplan_warnings(srsplan_python)
 

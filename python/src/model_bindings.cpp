@@ -3,9 +3,9 @@
 
 #include <pybind11/stl.h>
 
-#include "app/model_command.h"
-#include "app/robot_args.h"
-#include "app/scenario_error.h"
+#include "planner/scenario/srs_report.h"
+#include "planner/scenario/robot_args.h"
+#include "planner/scenario/scenario_error.h"
 #include "ik/kinematics.h"
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
@@ -27,7 +27,7 @@ std::string JoinPath(const std::vector<std::string>& folders) {
 
 PyRobotModel FromUrdf(const std::string& path, const std::optional<std::string>& base, const std::optional<std::string>& tip,
                       const std::vector<std::string>& package_path, const std::optional<double>& srs_tolerance_mm) {
-  app::RobotArgs args;
+  scenario::RobotArgs args;
   args.urdf = path;
   args.base_link = base.value_or("");
   args.tip_link = tip.value_or("");
@@ -41,7 +41,7 @@ PyRobotModel FromUrdf(const std::string& path, const std::optional<std::string>&
   PyRobotModel m;
   {
     py::gil_scoped_release release;  // meshes load for a while
-    m.model = std::make_shared<const RobotModel>(app::LoadRobot(args, app::RobotArgsContext::kPython));
+    m.model = std::make_shared<const RobotModel>(scenario::LoadRobot(args, scenario::RobotArgsContext::kPython));
   }
   m.urdf = path;
   m.srs_tolerance_mm = args.srs_tolerance_mm;
@@ -117,7 +117,7 @@ void BindErrors(py::module_& m) {
   static py::exception<ModelError> model_error(m, "ModelError", PyExc_ValueError);
   model_error.doc() = "A robot description that cannot be loaded or does not fit what is asked of it (the message "
                       "names the file, the element and what was expected).";
-  static py::exception<app::ScenarioError> scenario_error(m, "ScenarioError", PyExc_ValueError);
+  static py::exception<scenario::ScenarioError> scenario_error(m, "ScenarioError", PyExc_ValueError);
   scenario_error.doc() = "An invalid scenario or sweep file, or an invalid option given as it would be in one. The "
                          "message is the command line's (`file: field: what was expected`); `file` and `field` "
                          "hold its parts (None when the error is not about one field of one file).";
@@ -128,7 +128,7 @@ void BindErrors(py::module_& m) {
       if (p) std::rethrow_exception(p);
     } catch (const ModelError& e) {
       model_error(e.what());
-    } catch (const app::ScenarioError& e) {
+    } catch (const scenario::ScenarioError& e) {
       py::object error = py::handle(scenario_error)(e.what());  // an instance (operator() would only raise)
       if (!e.file().empty()) {
         error.attr("file") = e.file();
@@ -168,7 +168,7 @@ void BindModel(py::module_& m) {
       .def_property_readonly(
           "srs",
           [](const PyRobotModel& r) {
-            return FromJson(app::SrsReportJson(*r.model, r.srs_tolerance_mm, app::RobotArgsContext::kPython).dump());
+            return FromJson(scenario::SrsReportJson(scenario::CheckSrs(*r.model, r.srs_tolerance_mm, scenario::RobotArgsContext::kPython)).dump());
           },
           "The SRS check as `srsplan model --json` reports it: is_srs, tolerance_mm, error, lengths_m (l1..l4), "
           "sign, offsets_mm, paper_frame.")

@@ -1,10 +1,10 @@
-// srsplan._core.run_scenario: a scenario run through the C++ entry point (app::RunScenarioFile, the
-// command line's run without its printing), and the parts of `bench clearance` split by scene. The only
-// file of the module that runs scenarios: re-pointed here when the scenario library moves below app.
+// srsplan._core.run_scenario: a scenario run through the scenario library's entry point
+// (scenario::RunScenarioFile, what `srsplan run` runs), and the parts of `bench clearance` split by scene
+// (bench/clearance_experiment.h).
 #include <pybind11/stl.h>
 
-#include "app/bench_clearance_command.h"
-#include "app/run_command.h"
+#include "bench/clearance_experiment.h"
+#include "planner/scenario/scenario_run.h"
 #include "python/src/bindings.h"
 
 namespace srsplan::python {
@@ -13,41 +13,42 @@ namespace {
 
 py::dict RunScenarioPy(const std::string& path, const std::string& out, bool force, const std::vector<std::string>& solvers,
                        const std::vector<std::string>& overrides, bool simulate, bool progress) {
-  app::RunRequest request;
+  scenario::RunRequest request;
   request.scenario = path;
   request.out = out;
   request.force = force;
+  request.force_option = "force=True";
   request.solvers = solvers;
   request.set = overrides;
   request.simulate = simulate;
   request.progress = progress;
-  app::RunOutput output;
+  scenario::RunOutput output;
   {
     py::gil_scoped_release release;
-    output = app::RunScenarioFile(request);
+    output = scenario::RunScenarioFile(request);
   }
   py::dict d;
-  d["results"] = FromJson(output.results.dump());
+  d["results"] = FromJson(output.json.dump());
   d["folder"] = output.folder.empty() ? py::object(py::none()) : py::object(py::str(output.folder));
   d["warnings"] = output.warnings;
   return d;
 }
 
-py::dict BenchClearancePartPy(const std::string& scenario, int scenes, int first_scene, int obstacles_per_scene,
+py::dict BenchClearancePartPy(const std::string& scenario_path, int scenes, int first_scene, int obstacles_per_scene,
                               unsigned long long seed, const std::vector<std::string>& solvers,
                               const std::vector<std::string>& overrides) {
-  app::BenchClearanceArgs args;
-  args.scenario = scenario;
-  args.scenes = scenes;
-  args.first_scene = first_scene;
-  args.obstacles_per_scene = obstacles_per_scene;
-  args.seed = seed;
-  for (const auto& s : solvers) args.solvers += (args.solvers.empty() ? "" : ",") + s;
-  args.set = overrides;
+  bench::ClearanceExperimentRequest request;
+  request.scenario = scenario_path;
+  request.options.scenes = scenes;
+  request.options.first_scene = first_scene;
+  request.options.obstacles_per_scene = obstacles_per_scene;
+  request.options.seed = seed;
+  request.solvers = solvers;
+  request.set = overrides;
   nlohmann::json j;
   {
     py::gil_scoped_release release;
-    j = app::BenchClearancePart(args);
+    j = bench::RunClearanceExperiment(request).json;
   }
   return FromJson(j.dump());
 }
@@ -71,11 +72,11 @@ void BindRun(py::module_& m) {
       [](const py::list& parts) {
         std::vector<nlohmann::json> in;
         for (const auto& p : parts) in.push_back(ToJson(p));
-        return FromJson(app::MergeBenchClearance(in).dump());
+        return FromJson(bench::MergeClearanceParts(in).dump());
       },
       py::arg("parts"), "`bench clearance --merge`: the parts as the object of one run of all their scenes.");
   m.def(
-      "bench_clearance_table", [](const py::handle& result) { return app::BenchClearanceTable(ToJson(result)); },
+      "bench_clearance_table", [](const py::handle& result) { return bench::ClearanceTable(ToJson(result)); },
       py::arg("result"), "The table `srsplan bench clearance` prints for such an object.");
 }
 

@@ -4,7 +4,7 @@
 
 #include <pybind11/stl.h>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
 #include "scene/collision_world.h"
@@ -54,16 +54,16 @@ std::vector<std::string> ObstacleNames(const CollisionWorld& w) {
 }
 
 std::unique_ptr<PyScene> FromScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  app::LoadOptions load;
+  scenario::LoadOptions load;
   load.set = overrides;
   auto scene = std::make_unique<PyScene>();
   {
     py::gil_scoped_release release;
-    app::ScenarioPlan plan = app::LoadScenarioPlan(path, load);
-    if (plan.sweep) throw app::ScenarioError(path, "sweep", "a scene is read from one scenario, not a sweep of them");
-    app::Scenario& s = plan.runs.front();
+    scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(path, load);
+    if (plan.sweep) throw scenario::ScenarioError(path, "sweep", "a scene is read from one scenario, not a sweep of them");
+    scenario::Scenario& s = plan.runs.front();
     if (!s.spec.scene) {
-      throw app::ScenarioError(path, "scene", "missing (expected a scene or scene_file section: the obstacles to measure against)");
+      throw scenario::ScenarioError(path, "scene", "missing (expected a scene or scene_file section: the obstacles to measure against)");
     }
     scene->model.model = std::shared_ptr<const RobotModel>(std::move(s.model));
     scene->model.urdf = s.robot.urdf;
@@ -73,13 +73,13 @@ std::unique_ptr<PyScene> FromScenario(const std::string& path, const std::vector
     try {
       scene->geometry = std::make_unique<const RobotGeometry>(RobotGeometry::FromModel(*scene->model.model));
     } catch (const ModelError& e) {
-      throw app::ScenarioError(path, "robot.urdf", e.what());
+      throw scenario::ScenarioError(path, "robot.urdf", e.what());
     }
     try {
       scene->world = std::make_unique<const CollisionWorld>(*scene->model.model, *scene->geometry, s.spec.scene->obstacles,
                                                            s.spec.scene->world);
     } catch (const ModelError& e) {
-      throw app::ScenarioError(path, "scene", e.what());
+      throw scenario::ScenarioError(path, "scene", e.what());
     }
     scene->workspace = scene->world->MakeWorkspace();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -22,13 +23,25 @@ int SolveBatch(const IkSolver& solver, const IkOptions& options, const BatchInpu
   threads = static_cast<int>(std::max<std::int64_t>(1, std::min<std::int64_t>(threads, blocks)));
 
   std::atomic<std::int64_t> next{0};
+  bool stopped = false;  // written by the calling thread only
   std::exception_ptr error;
   std::mutex error_mutex;
-  auto work = [&]() {
+  using Clock = std::chrono::steady_clock;
+  const auto check_interval = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kCheckIntervalS));
+  auto work = [&](bool calling) {
     try {
       const auto workspace = solver.MakeWorkspace();
       IkResult result;
+      Clock::time_point last_check = Clock::now();
       for (;;) {
+        if (calling && input.keep_going && Clock::now() - last_check >= check_interval) {
+          last_check = Clock::now();
+          if (!input.keep_going()) {
+            stopped = true;
+            next.store(blocks);  // the others stop at their next block
+            break;
+          }
+        }
         const std::int64_t block = next.fetch_add(1);
         if (block >= blocks) break;
         const std::int64_t end = std::min(n, (block + 1) * kBlock);
@@ -53,11 +66,11 @@ int SolveBatch(const IkSolver& solver, const IkOptions& options, const BatchInpu
   };
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads - 1));
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();  // the calling thread is one of them
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, false);
+  work(true);  // the calling thread is one of them
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
-  return threads;
+  return stopped ? 0 : threads;
 }
 
 }  // namespace srsplan::python

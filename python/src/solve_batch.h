@@ -3,6 +3,7 @@
 // runs with the GIL released.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -17,7 +18,13 @@ struct BatchInput {
   /** Row-major n x num_joints, or one row when `seed_rows` is 1. */
   const double* seeds{nullptr};
   std::int64_t seed_rows{1};
+  /** Asked by the calling thread between its blocks of poses, at most every kCheckInterval; false stops
+   *  the batch (every thread at its next block): how Ctrl-C reaches a batch. Empty = never asked. */
+  std::function<bool()> keep_going;
 };
+
+/** How often the calling thread asks BatchInput::keep_going (a check takes the GIL). */
+inline constexpr double kCheckIntervalS = 0.02;
 
 /** Where a batch's answers go: arrays of n (q: n x num_joints, row-major). */
 struct BatchOutput {
@@ -35,7 +42,8 @@ struct BatchOutput {
  * solver.MakeWorkspace(), take blocks of poses from a shared counter; every answer lands at its pose's
  * index, so the result does not depend on the number of threads (for solvers whose answer depends on
  * their input alone). An exception in a thread is rethrown here after all threads have stopped.
- * Returns the number of threads used.
+ * Returns the number of threads used, or 0 when keep_going stopped the batch (the answers are then
+ * incomplete).
  */
 int SolveBatch(const IkSolver& solver, const IkOptions& options, const BatchInput& input, const BatchOutput& output,
                int threads);

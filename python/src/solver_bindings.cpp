@@ -3,7 +3,7 @@
 
 #include <pybind11/stl.h>
 
-#include "app/scenario_loader.h"
+#include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
 #include "python/src/arrays.h"
 #include "python/src/bindings.h"
@@ -42,8 +42,8 @@ struct PyBatchResult {
 
 std::unique_ptr<PySolver> MakeSolverPy(const PyRobotModel& model, const std::string& name, const std::string& options_json,
                                        const std::string& tolerances_json) {
-  const app::SolverOptions parsed =
-      app::ParseSolverOptions(*model.model, 1e-3 * model.srs_tolerance_mm, name, options_json, tolerances_json,
+  const scenario::SolverOptions parsed =
+      scenario::ParseSolverOptions(*model.model, 1e-3 * model.srs_tolerance_mm, name, options_json, tolerances_json,
                               "make_solver('" + name + "')");
   auto s = std::make_unique<PySolver>();
   s->model = model.model;
@@ -112,10 +112,19 @@ PyBatchResult SolveBatchPy(PySolver& s, const py::handle& poses, const py::handl
   py::array_t<std::int32_t> iterations(n);
   BatchOutput out{q.mutable_data(), status.mutable_data(), pos.mutable_data(), rot.mutable_data(), iterations.mutable_data(),
                   time.mutable_data()};
+  // Ctrl-C (any signal with a Python handler that raises) stops the batch: the calling thread takes the
+  // GIL between blocks to run the signal handlers.
+  in.keep_going = [] {
+    py::gil_scoped_acquire acquire;
+    return PyErr_CheckSignals() == 0;
+  };
   PyBatchResult r;
   if (n > 0) {
-    py::gil_scoped_release release;
-    r.threads = SolveBatch(*s.solver, s.options, in, out, threads);
+    {
+      py::gil_scoped_release release;
+      r.threads = SolveBatch(*s.solver, s.options, in, out, threads);
+    }
+    if (r.threads == 0) throw py::error_already_set();  // the handler's exception (KeyboardInterrupt)
   }
   r.q = q;
   r.status = status;

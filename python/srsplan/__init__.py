@@ -105,8 +105,9 @@ def run(scenario_path, out=None, solvers=None, overrides=None, simulate=False, f
     """Runs a scenario file as ``srsplan run`` does and returns its results: the metrics.json object as
     Python values (for a sweep file, its sweep.json object; for a plan scenario, its metrics.json).
 
-    ``out``: also write the results folder there (trajectories, metrics.json, plots, report.html), staged
-    and renamed into place; an existing folder is refused unless ``force``. ``solvers``: labels to run
+    ``out``: also write the results folder there (trajectories, metrics.json, plots; report.html is the
+    program's: ``srsplan report OUT`` adds it), staged and renamed into place; an existing folder is
+    refused unless ``force``. ``solvers``: labels to run
     (default: the file's). ``overrides``: ``{"task.cycles": 1}`` or ``["task.cycles=1"]`` (``--set``).
     ``simulate``: ``--simulate``. Progress goes to a terminal's stderr unless ``quiet``.
 

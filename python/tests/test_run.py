@@ -43,8 +43,9 @@ def test_the_folder_is_written_when_out_is_given(tmp_path):
     out = tmp_path / "py"
     got = srsplan.run(str(CIRCLE), out=out, overrides=SHORT_SET, solvers="srs")
     assert json.loads((out / "metrics.json").read_text()) == got
-    assert (out / "trajectory_srs.csv").is_file() and (out / "report.html").is_file()
-    with pytest.raises(RuntimeError, match="already exists"):
+    assert (out / "trajectory_srs.csv").is_file()
+    assert not (out / "report.html").exists()  # the program's report (srsplan report) is not the library's
+    with pytest.raises(RuntimeError, match=r"already exists \(pass force=True to replace it\)"):
         srsplan.run(CIRCLE, out=out, overrides=SHORT, solvers="srs")
     again = srsplan.run(CIRCLE, out=out, overrides=SHORT, solvers="srs", force=True)
     assert without_timing(again) == without_timing(got)
