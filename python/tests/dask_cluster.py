@@ -39,10 +39,11 @@ class Cluster:
         self.address = json.loads(self.file.read_text())["address"]
         assert self.address.startswith("tcp://127.0.0.1:")
 
-    def add_worker(self):
+    def add_worker(self, *extra_args, extra_env=None):
         w = subprocess.Popen(
             [PYTHON, "-m", "distributed.cli.dask_worker", self.address, "--nthreads", "1", "--nworkers", "1",
-             "--no-nanny", "--no-dashboard", "--host", "127.0.0.1"], stdout=self.log, stderr=subprocess.STDOUT, env=env())
+             "--no-nanny", "--no-dashboard", "--host", "127.0.0.1", *map(str, extra_args)], stdout=self.log,
+            stderr=subprocess.STDOUT, env={**env(), **(extra_env or {})})
         self.workers.append(w)
         return w
 

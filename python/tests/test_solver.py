@@ -107,34 +107,63 @@ def test_one_seed_for_all_and_no_seed(model, chain, rng):
     assert len(solver.solve_batch(np.zeros((0, 4, 4)))) == 0
 
 
-def test_the_batch_releases_the_gil(model, chain, rng):
-    # While a batch runs on another Python thread this one keeps running Python code. With the GIL held
-    # for the whole batch, this thread could run only in the moments before the batch enters C++ (the
-    # switch interval is made tiny: measured, about 20,000 steps of this loop, the same as beside a
-    # GIL-holding builtin of the same length), not during its 20,000 solves (about 2,000,000 steps).
-    _, poses = reachable(model, chain, rng, 200)
-    poses = np.repeat(poses, 100, axis=0)
-    solver = srsplan.make_solver(model, "srs")
-    started, done = threading.Event(), threading.Event()
+def test_ctrl_c_stops_a_batch_that_runs_without_the_gil(model, chain, rng):
+    # A helper thread waits for the GIL while the main thread starts a long batch; the main thread keeps
+    # the GIL until it blocks (the switch interval is made longer than any batch), so the helper gets it
+    # only if the batch releases it: it then sends Ctrl-C (interrupt_main), which the batch must honour
+    # between its blocks. With the GIL held the helper runs only after the batch has returned, sees it
+    # returned and sends nothing; without the signal checks the handler runs after the batch returned.
+    # The profiler says whether the handler ran inside solve_batch. No verdict depends on speed: the
+    # batch (200,000 solves) only has to outlast the helper's wake-up.
+    import _thread
+    import signal
 
-    def work():
-        started.set()
-        solver.solve_batch(poses, threads=1)
-        done.set()
+    _, poses = reachable(model, chain, rng, 200)
+    poses = np.repeat(poses, 1000, axis=0)
+    solver = srsplan.make_solver(model, "srs")
+    state = {"inside": False, "handled_inside": None, "returned": False}
+    gate = threading.Lock()
+    gate.acquire()
+
+    def helper():
+        with gate:
+            pass
+        if not state["returned"]:
+            _thread.interrupt_main()
+
+    def handler(signum, frame):
+        state["handled_inside"] = state["inside"]
+        raise KeyboardInterrupt
+
+    def profile(frame, event, arg):
+        if event.startswith("c_") and getattr(arg, "__name__", "") == "solve_batch":
+            state["inside"] = event == "c_call"
 
     interval = sys.getswitchinterval()
-    sys.setswitchinterval(1e-6)
+    previous = signal.signal(signal.SIGINT, handler)
+    interrupted = False
     try:
-        worker = threading.Thread(target=work)
-        worker.start()
-        started.wait()
-        steps_while_running = 0
-        while not done.is_set():
-            steps_while_running += 1
-        worker.join()
-    finally:
+        t = threading.Thread(target=helper)
+        t.start()
+        sys.setswitchinterval(1000.0)
+        sys.setprofile(profile)
+        gate.release()
+        try:
+            solver.solve_batch(poses, threads=1)
+            state["returned"] = True
+        except KeyboardInterrupt:
+            interrupted = True
+        sys.setprofile(None)
         sys.setswitchinterval(interval)
-    assert steps_while_running > 200_000
+        t.join()
+    finally:
+        sys.setprofile(None)
+        sys.setswitchinterval(interval)
+        signal.signal(signal.SIGINT, previous)
+    assert interrupted and not state["returned"]
+    assert state["handled_inside"] is True
+    # The solver is still usable after the interrupted batch.
+    np.testing.assert_array_equal(solver.solve_batch(poses[:5]).status, np.zeros(5))
 
 
 def file_error(tmp_path, solver_yaml):

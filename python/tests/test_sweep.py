@@ -4,6 +4,7 @@ LocalCluster run's; a worker killed mid-sweep; resume; a failing cell."""
 
 import csv
 import json
+import pathlib
 import shutil
 import signal
 import subprocess
@@ -41,27 +42,37 @@ def test_one_worker_table_holds_the_runs(one_worker_table):
             assert float(r[drift]) <= 1e-9  # the SRS IK returns to its start
 
 
-def test_two_workers_with_one_killed_mid_sweep_give_the_same_table(tmp_path, cluster, one_worker_table):
-    first = cluster.add_worker()
+def test_two_workers_with_one_killed_mid_cell_give_the_same_table(tmp_path, cluster, one_worker_table):
+    # One worker blocks in its first cell (blocking_cell.py: the cell staged, as a run stages it); once the
+    # other has finished a cell, the blocked worker is killed: its cell goes to the other worker, no
+    # finished cell is lost and its staging folder is removed. Every wait below is for an event that
+    # must come; none decides the verdict.
+    blocked_dir = tmp_path / "blocked"
+    blocked_dir.mkdir()
+    doomed = cluster.add_worker("--preload", pathlib.Path(__file__).with_name("blocking_cell.py"),
+                                extra_env={"SRSPLAN_TEST_BLOCKED_DIR": str(blocked_dir)})
     cluster.add_worker()
     cluster.wait_for_workers(2)
     out = tmp_path / "out"
     proc = subprocess.Popen([PYTHON, "-m", "srsplan.sweep", str(write_sweep(tmp_path)), "--out", str(out), "--scheduler",
                              cluster.address], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env())
-    # Once a cell is finished, kill one of the two workers: its running and queued cells go to the other.
     cells = out / "cells"
     deadline = time.monotonic() + START_CAP_S
-    while time.monotonic() < deadline and not list(cells.glob("*/metrics.json")):
+    while time.monotonic() < deadline and not (list(blocked_dir.iterdir()) and list(cells.glob("*/metrics.json"))):
         time.sleep(0.01)
-    done_before_kill = len(list(cells.glob("*/metrics.json")))
-    first.send_signal(signal.SIGKILL)
-    first.wait()
-    assert 1 <= done_before_kill < CELLS
+    blocked = [p.name for p in blocked_dir.iterdir()]
+    assert len(blocked) == 1, "the blocking worker took no cell"
+    assert list(cells.glob(f".{blocked[0]}.tmp-*")), "the blocked cell's staging folder"
+    done_before_kill = {p.parent.name for p in cells.glob("*/metrics.json")}
+    assert done_before_kill and blocked[0] not in done_before_kill
+    doomed.send_signal(signal.SIGKILL)
+    doomed.wait()
     stdout, stderr = proc.communicate(timeout=600)
     assert proc.returncode == 0, stderr
     assert f"{CELLS} cells, {CELLS} run, 0 finished before, 0 failed" in stdout
     assert table(out) == one_worker_table
-    assert list(cells.glob(".*")) == []  # a killed worker's staging folder is removed
+    assert (cells / blocked[0] / "metrics.json").is_file()  # run again by the other worker
+    assert list(cells.glob(".*")) == []  # the killed worker's staging folder is removed
     for c in json.loads((out / "sweep.json").read_text())["cells"]:  # every cell a normal results folder
         assert json.loads((cells / c["id"] / "metrics.json").read_text()) == c["results"]
 
@@ -74,11 +85,16 @@ def test_resume_skips_finished_cells(tmp_path, one_worker, shared_cluster):
     stamp = kept.stat().st_mtime_ns
     for i in (2, 5, 11):
         shutil.rmtree(out / "cells" / ids[i])
+    # What a worker killed in an earlier sweep leaves: a cell's staging folder (StagedDirectory's name).
+    stale = out / "cells" / f".{ids[5]}.tmp-999999"
+    stale.mkdir()
+    (stale / "trajectory_srs.csv").write_text("index\n")
     (out / "sweep.csv").unlink()
     r = run_module(write_sweep(tmp_path), "--out", out, "--scheduler", shared_cluster.address)
     assert r.returncode == 0, r.stderr
     assert f"{CELLS} cells, 3 run, 9 finished before, 0 failed" in r.stdout
     assert kept.stat().st_mtime_ns == stamp
+    assert not stale.exists()
     assert table(out) == one_worker[1]
 
 
