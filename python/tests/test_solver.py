@@ -112,16 +112,18 @@ def test_ctrl_c_stops_a_batch_that_runs_without_the_gil(model, chain, rng):
     # the GIL until it blocks (the switch interval is made longer than any batch), so the helper gets it
     # only if the batch releases it: it then sends Ctrl-C (interrupt_main), which the batch must honour
     # between its blocks. With the GIL held the helper runs only after the batch has returned, sees it
-    # returned and sends nothing; without the signal checks the handler runs after the batch returned.
-    # The profiler says whether the handler ran inside solve_batch. No verdict depends on speed: the
-    # batch (200,000 solves) only has to outlast the helper's wake-up.
+    # returned and sends nothing; without the signal checks the handler runs after the batch returned,
+    # at the first Python code after it: the profiler's call for the return. The handler is inside the
+    # batch when the profiler has seen solve_batch called and not return, and the frame it interrupts
+    # is this test's. No verdict depends on speed: the batch (200,000 solves) only has to outlast the
+    # helper's wake-up.
     import _thread
     import signal
 
     _, poses = reachable(model, chain, rng, 200)
     poses = np.repeat(poses, 1000, axis=0)
     solver = srsplan.make_solver(model, "srs")
-    state = {"inside": False, "handled_inside": None, "returned": False}
+    state = {"inside": False, "handled_inside": None, "handled_in": None, "returned": False}
     gate = threading.Lock()
     gate.acquire()
 
@@ -133,6 +135,7 @@ def test_ctrl_c_stops_a_batch_that_runs_without_the_gil(model, chain, rng):
 
     def handler(signum, frame):
         state["handled_inside"] = state["inside"]
+        state["handled_in"] = frame.f_code.co_name
         raise KeyboardInterrupt
 
     def profile(frame, event, arg):
@@ -162,6 +165,7 @@ def test_ctrl_c_stops_a_batch_that_runs_without_the_gil(model, chain, rng):
         signal.signal(signal.SIGINT, previous)
     assert interrupted and not state["returned"]
     assert state["handled_inside"] is True
+    assert state["handled_in"] == "test_ctrl_c_stops_a_batch_that_runs_without_the_gil"
     # The solver is still usable after the interrupted batch.
     np.testing.assert_array_equal(solver.solve_batch(poses[:5]).status, np.zeros(5))
 
