@@ -64,7 +64,9 @@ def _write_atomically(path, text):
 
 
 def _remove_stale_staging(cells_dir):
-    # A worker killed mid-cell leaves its staging folder (.ID.tmp-PID) behind; no cell is running now.
+    # A worker killed mid-cell (in this sweep or an earlier one) leaves its staging folder (.ID.tmp-PID)
+    # behind; called once every cell has ended, when none is running. Another attempt of a cell stages
+    # under its own process id, so a stale folder never stands in a run's way before then.
     for stale in glob.glob(os.path.join(cells_dir, ".*.tmp-*")):
         shutil.rmtree(stale, ignore_errors=True)
 
@@ -113,7 +115,6 @@ def run_sweep(sweep, out, client, progress=False):
 
     cells_dir = os.path.join(out, "cells")
     os.makedirs(cells_dir, exist_ok=True)
-    _remove_stale_staging(cells_dir)
     todo = [c for c in sweep.cells if not _cells.finished(os.path.join(cells_dir, c.id))]
     skipped = len(sweep.cells) - len(todo)
     futures = {}
