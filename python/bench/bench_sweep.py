@@ -2,8 +2,9 @@
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_sweep.py
 
-The 40 cells: the circle scenario (srs and kdl), 1 cycle, points_per_cycle 50..140 x radius 0.10, 0.14 m,
-no plots. The per-cell overhead: a trivial cell (a 2-point joint line, one solver) run 20 times as a
+The 40 cells: the circle scenario (srs and kdl), 40 cycles, points_per_cycle 50..140 x radius 0.10,
+0.14 m, no plots (cells of a few hundred milliseconds, so that the work, not the cluster's start, is
+timed). The per-cell overhead: a trivial cell (a 2-point joint line, one solver) run 20 times as a
 sweep on 1 worker, minus the same srsplan.run called in this process (wall time per cell, median).
 """
 
@@ -23,7 +24,7 @@ CIRCLE = ROOT / "scenarios" / "circle.yaml"
 
 GRID = f"""name: bench40
 scenario: {CIRCLE}
-set: {{task.cycles: 1, outputs.plots: false}}
+set: {{task.cycles: 40, outputs.plots: false}}
 grid:
   task.points_per_cycle: [50, 60, 70, 80, 90, 100, 110, 120, 130, 140]
   task.radius_m: [0.10, 0.14]
