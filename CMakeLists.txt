@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SRSPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SRSPLAN_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(SRSPLAN_BUILD_PYTHON "Build the Python module (python/: pybind11, Debian's /usr/bin/python3)" ON)
 
 # Every dependency comes from Debian's archive; a missing one names its package.
 macro(srsplan_require pkg debian)
@@ -63,4 +64,9 @@ if(SRSPLAN_BUILD_TESTS)
   enable_testing()
   srsplan_require(GTest libgtest-dev)
   add_subdirectory(tests)
+endif()
+
+# After the tests: the module's pytest suite is registered with CTest too.
+if(SRSPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

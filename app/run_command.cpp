@@ -12,7 +12,6 @@
 
 #include "app/report.h"
 #include "ik/statistics.h"
-#include "planner/scenario/gnuplot_plots.h"
 #include "planner/scenario/machine_info.h"
 #include "planner/scenario/results_writer.h"
 #include "planner/scenario/scenario_loader.h"
@@ -148,73 +147,30 @@ void PrintPlanTable(const Scenario& s, const planner::RunResults& results) {
   }
 }
 
-planner::RunProgress Progress(const Scenario& s, bool show) {
-  if (!show) return {};
-  const std::string run = s.run_name.empty() ? s.name : s.run_name;
-  return [run](const std::string& step, const std::string& label, int done, int total) {
-    const int every = std::max(1, total / 200);
-    if (done % every == 0 || done == total) {
-      std::fprintf(stderr, "\r  %s  %-9s %-16s %7d / %d", run.c_str(), step.c_str(), label.c_str(), done, total);
-      if (done == total) std::fprintf(stderr, "\r\033[K");
-      std::fflush(stderr);
-    }
-  };
-}
-
-// A warning that names the staging folder names the results folder it became.
-std::string InTarget(std::string message, const StagedDirectory& staged) {
-  const std::string from = staged.path().string(), to = staged.target().string();
-  for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
-    message.replace(at, from.size(), to);
-  }
-  return message;
-}
-
 }  // namespace
 
 int RunScenario(const RunArgs& args) {
-  LoadOptions load;
-  load.set = args.set;
-  load.solvers = SplitSolverLabels(args.solvers);
-  load.simulate = args.simulate;
-  const ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
-  // An existing folder is refused here, before any solving or planning.
-  StagedDirectory staged(out, args.force);
-  const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
-  const std::string machine = MachineDescription();
-
-  std::vector<planner::RunResults> results;
-  std::vector<nlohmann::json> metrics;
-  std::vector<fs::path> run_dirs;
-  for (const Scenario& s : plan.runs) {
-    results.push_back(Execute(s, Progress(s, show_progress)));
-    const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
-    metrics.push_back(WriteRunFiles(s, results.back(), dir, machine));
-    run_dirs.push_back(dir);
-  }
-  if (plan.sweep) WriteSweepFile(plan, metrics, staged.path(), machine);
-
-  std::vector<std::string> warnings;
-  for (const auto& dir : run_dirs) {
-    if (!fs::exists(dir / "plots.gp")) continue;  // outputs.plots: false, or a plan without a path
-    const PlotRun p = RunGnuplot(dir);
-    if (!p.ok) {
-      const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
-      warnings.push_back(p.message + (p.ran ? where : ""));
-      if (!p.ran) break;  // not installed: one warning is enough
-    }
-  }
+  RunRequest request;
+  request.scenario = args.scenario;
+  request.solvers = SplitSolverLabels(args.solvers);
+  request.set = args.set;
+  request.simulate = args.simulate;
+  request.force = args.force;
+  request.progress = !args.quiet && ::isatty(STDERR_FILENO);
+  ScenarioPlan loaded = LoadScenarioPlan(args.scenario, ToLoadOptions(request));
+  request.out = args.out.empty() ? (fs::path("results") / loaded.name).string() : args.out;
   // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
-  for (std::size_t i = 0; i < run_dirs.size(); ++i) {
-    if (planner::NoPlanSolved(results[i])) continue;  // nothing to replay
+  request.finish_folder = [](const fs::path& dir, const planner::RunResults& results) {
+    if (planner::NoPlanSolved(results)) return;  // nothing to replay
     try {
-      WriteReport(run_dirs[i]);
+      WriteReport(dir);
     } catch (const std::exception& e) {
-      warnings.push_back(std::string("no report.html: ") + e.what());
+      throw std::runtime_error(std::string("no report.html: ") + e.what());
     }
-  }
-  staged.Commit();
+  };
+  const RunOutput run = RunPlan(std::move(loaded), request);
+  const ScenarioPlan& plan = run.plan;
+  const std::vector<planner::RunResults>& results = run.results;
 
   std::printf("scenario %s (%s)\n", plan.name.c_str(), plan.file.c_str());
   bool unsolved_plan = false;
@@ -237,8 +193,8 @@ int RunScenario(const RunArgs& args) {
     PrintClearanceTable(results[i]);
     PrintSimulationTable(results[i]);
   }
-  std::printf("results: %s\n", staged.target().string().c_str());
-  for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", InTarget(w, staged).c_str());
+  std::printf("results: %s\n", run.folder.c_str());
+  for (const auto& w : run.warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
   if (unsolved_plan) {
     std::fprintf(stderr, "srsplan: no projection found a path (results written: see metrics.json's status and message)\n");
     return kExitNotSolved;

@@ -1,10 +1,11 @@
 # The benchmark experiments: IK (`srsplan bench ik`) and clearance in random scenes (`srsplan bench
 # clearance`), each on the libraries' own request types (the clearance benchmark on a validated RunSpec),
 # and the Google Benchmark micro-benchmarks. bench/ uses planner/ and planner/scenario, never app/.
-add_library(srsplan_bench ik_benchmark.cpp clearance_benchmark.cpp)
+add_library(srsplan_bench ik_benchmark.cpp clearance_benchmark.cpp clearance_experiment.cpp)
 add_library(srsplan::bench ALIAS srsplan_bench)
 target_compile_features(srsplan_bench PUBLIC cxx_std_17)
-target_link_libraries(srsplan_bench PUBLIC srsplan::planner srsplan::ik)
+# The scenario library for the clearance experiment of a file (and its parts, merged).
+target_link_libraries(srsplan_bench PUBLIC srsplan::scenario srsplan::planner srsplan::ik nlohmann_json::nlohmann_json)
 srsplan_warnings(srsplan_bench)
 
 # The constrained planning experiment on a plan run's validated spec (srsplan_plan_benchmark and

@@ -38,6 +38,9 @@ ClearanceBenchmarkResult RunClearanceBenchmark(const planner::RunSpec& file_spec
   for (const auto& entry : spec.solvers) out.solvers.push_back({entry.label});
   std::mt19937_64 rng(options.seed);
   const std::vector<Obstacle> own = spec.scene->obstacles;
+  for (int k = 0; k < options.first_scene; ++k) {  // the scenes of the parts before this one
+    planner::DrawRandomObstacles(*spec.model, *base.geometry, base.path, spec.initial_joints, options.obstacles_per_scene, rng);
+  }
   for (int k = 0; k < options.scenes; ++k) {
     if (progress) progress(k + 1, options.scenes);
     planner::RunSpec scene_spec = spec;
@@ -63,9 +66,13 @@ ClearanceBenchmarkResult RunClearanceBenchmark(const planner::RunSpec& file_spec
       for (const auto& o : r.solvers) {
         if (o.label != t.label) continue;
         const bool start_free = !o.start_motion || o.start_motion->status == MotionStatus::kFree;
-        t.free += o.clearance->collision_points == 0 && start_free && o.metrics.failures == 0 ? 1 : 0;
+        const bool free = o.clearance->collision_points == 0 && start_free && o.metrics.failures == 0;
+        t.free += free ? 1 : 0;
         t.sum_min_clearance_m += o.clearance->min_clearance_m;
         t.sum_min_elbow_clearance_m += o.clearance->min_elbow_clearance_m;
+        t.free_per_scene.push_back(free);
+        t.min_clearance_m.push_back(o.clearance->min_clearance_m);
+        t.min_elbow_clearance_m.push_back(o.clearance->min_elbow_clearance_m);
       }
     }
   }

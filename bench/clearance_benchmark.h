@@ -28,10 +28,16 @@ namespace srsplan::bench {
 inline constexpr planner::ValueRange kRandomScenesRange{1.0, 100000.0, false, true, ""};
 inline constexpr planner::ValueRange kObstaclesPerSceneRange{1.0, 100.0, false, true, ""};
 
+/** Where a part of the experiment starts in the seed's scene sequence (--first-scene). */
+inline constexpr planner::ValueRange kFirstSceneRange{0.0, 100000.0, false, true, ""};
+
 struct ClearanceBenchmarkOptions {
   int scenes{100};
   int obstacles_per_scene{1};
   std::uint64_t seed{1};
+  /** Scenes first_scene .. first_scene + scenes - 1 of the seed's sequence are measured (the ones before
+   *  are drawn and skipped, so scene k is the same whichever part measures it). */
+  int first_scene{0};
 };
 
 /** One solver's figures over the scenes. */
@@ -43,6 +49,9 @@ struct ClearanceTally {
   /** Sums over the scenes of its minimum clearance and minimum elbow clearance (m). */
   double sum_min_clearance_m{0.0};
   double sum_min_elbow_clearance_m{0.0};
+  /** The same per scene, in scene order (what parts of an experiment are merged from). */
+  std::vector<bool> free_per_scene;
+  std::vector<double> min_clearance_m, min_elbow_clearance_m;
 };
 
 struct ClearanceBenchmarkResult {

@@ -6,6 +6,7 @@ add_library(srsplan_scenario
   atomic_file.cpp
   machine_info.cpp
   robot_args.cpp
+  srs_report.cpp
   yaml_reader.cpp
   joint_fields.cpp
   solvers_section.cpp

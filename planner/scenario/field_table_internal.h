@@ -112,6 +112,10 @@ struct SolverBuild;
 const Section<SolverBuild>& KdlSection();
 const Section<SolverBuild>& TracIkSection();
 const Section<SolverBuild>& SrsSection();
+/** One entry of the `solvers` map (`options` its map, `field` its place for the messages), labelled
+ *  `label`; the name is the entry's `solver` key or else the label. */
+planner::SolverRunSpec ParseSolver(Ctx& ctx, const std::string& label, const YAML::Node& options,
+                                   const std::string& field, const IkOptions& ik, double srs_tolerance_m);
 /** The `solvers` map, in the file's order or the order of `selection` (labels; a registered name the
  *  file does not list runs with its defaults). */
 std::vector<planner::SolverRunSpec> Solvers(Ctx& ctx, const YAML::Node& node, const IkOptions& ik,

@@ -448,6 +448,30 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
     if (plan) WriteFileAtomically((dir / "scene_sideview.csv").string(), SceneSideViewCsv(*s.spec.scene));
   }
   if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
+  const nlohmann::json j = RunMetricsJson(s, results, machine);
+  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
+  if (s.plots) {
+    PlotSpec spec;
+    spec.title = s.run_name.empty() ? s.name : s.run_name;
+    for (const auto& o : outcomes) {
+      if (!plan || o.plan->result.solved()) spec.labels.push_back(o.label);
+    }
+    spec.num_joints = s.model->num_joints();
+    spec.closed = path.closed;
+    spec.plan = plan;
+    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task) && !plan;
+    spec.scene = s.spec.scene.has_value();
+    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
+    spec.simulation = s.spec.simulate.has_value();
+    if (!spec.labels.empty()) WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
+  }
+  return j;
+}
+
+nlohmann::json RunMetricsJson(const Scenario& s, const planner::RunResults& results, const std::string& machine) {
+  const auto& outcomes = results.solvers;
+  const planner::CartesianPath& path = results.path;
+  const bool plan = s.spec.kind() == planner::RunKind::kPlan;
   nlohmann::json j;
   j["schema_version"] = kResultsSchemaVersion;
   j["scenario"] = s.name;
@@ -504,27 +528,15 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
     }
     j["simulation"] = sim;
   }
-  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
-  if (s.plots) {
-    PlotSpec spec;
-    spec.title = s.run_name.empty() ? s.name : s.run_name;
-    for (const auto& o : outcomes) {
-      if (!plan || o.plan->result.solved()) spec.labels.push_back(o.label);
-    }
-    spec.num_joints = s.model->num_joints();
-    spec.closed = path.closed;
-    spec.plan = plan;
-    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task) && !plan;
-    spec.scene = s.spec.scene.has_value();
-    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
-    spec.simulation = s.spec.simulate.has_value();
-    if (!spec.labels.empty()) WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
-  }
   return j;
 }
 
 void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const fs::path& dir,
                     const std::string& machine) {
+  WriteFileAtomically((dir / "sweep.json").string(), SweepJson(plan, metrics, machine).dump(2) + "\n");
+}
+
+nlohmann::json SweepJson(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::string& machine) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.runs.size() && i < metrics.size(); ++i) {
     const Scenario& s = plan.runs[i];
@@ -539,7 +551,7 @@ void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>&
   j["file"] = plan.file;
   j["machine"] = machine;
   j["runs"] = runs;
-  WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
+  return j;
 }
 
 }  // namespace srsplan::scenario

@@ -37,10 +37,16 @@ inline constexpr int kResultsSchemaVersion = 1;
 nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& results, const std::filesystem::path& dir,
                              const std::string& machine);
 
+/** metrics.json's object of one run (what WriteRunFiles writes), without writing anything. */
+nlohmann::json RunMetricsJson(const Scenario& s, const planner::RunResults& results, const std::string& machine);
+
 /** Writes a sweep's sweep.json into `dir`: the sweep's name, file, machine and per run its folder, scenario,
  *  position tolerance and solvers' metrics (`metrics`, as WriteRunFiles returned them, in plan.runs' order). */
 void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::filesystem::path& dir,
                     const std::string& machine);
+
+/** sweep.json's object (what WriteSweepFile writes), without writing anything. */
+nlohmann::json SweepJson(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::string& machine);
 
 using planner::SolverOutcome;
 

@@ -31,6 +31,8 @@ const Section<SolverBuild>& FamilySection(SolverFamily family) {
   return SrsSection();
 }
 
+}  // namespace
+
 planner::SolverRunSpec ParseSolver(Ctx& ctx, const std::string& label, const YAML::Node& options,
                                    const std::string& field, const IkOptions& ik, double srs_tolerance_m) {
   const Doc& doc = ctx.doc;
@@ -70,6 +72,8 @@ planner::SolverRunSpec ParseSolver(Ctx& ctx, const std::string& label, const YAM
   }
   return {label, c, b.q0_auto};
 }
+
+namespace {
 
 bool IsLabel(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) {

@@ -9,7 +9,8 @@ namespace srsplan::scenario {
 
 namespace fs = std::filesystem;
 
-StagedDirectory::StagedDirectory(const std::string& target, bool replace) : replace_(replace) {
+StagedDirectory::StagedDirectory(const std::string& target, bool replace, const std::string& replace_option)
+    : replace_(replace) {
   if (target.empty()) throw std::runtime_error("--out: expected a folder name");
   target_ = fs::absolute(fs::path(target)).lexically_normal();
   if (!target_.has_filename()) target_ = target_.parent_path();
@@ -21,7 +22,7 @@ StagedDirectory::StagedDirectory(const std::string& target, bool replace) : repl
     throw std::runtime_error(target + ": refusing to write results over the current folder or one above it");
   }
   if (fs::exists(fs::symlink_status(target_, ec)) && !replace_) {
-    throw std::runtime_error(target + ": already exists (pass --force to replace it)");
+    throw std::runtime_error(target + ": already exists (pass " + replace_option + " to replace it)");
   }
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec)) {
     throw std::runtime_error(target + ": exists and is not a folder");

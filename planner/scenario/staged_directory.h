@@ -11,11 +11,12 @@ namespace srsplan::scenario {
  * that a reader sees either no folder or a complete one. An existing target is refused unless
  * `replace`, and then replaced only by a successful Commit. Missing parent folders are created, and
  * removed again (when still empty) if the staged folder is never committed; the destructor removes
- * the staging folder. Throws std::runtime_error naming the folder.
+ * the staging folder. Throws std::runtime_error naming the folder; the refusal of an existing target
+ * names `replace_option`, the caller's way to allow it (`--force`, Python's `force=True`).
  */
 class StagedDirectory {
  public:
-  StagedDirectory(const std::string& target, bool replace);
+  StagedDirectory(const std::string& target, bool replace, const std::string& replace_option = "--force");
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
