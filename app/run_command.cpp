@@ -141,9 +141,9 @@ void PrintSimulationTable(const planner::RunResults& results) {
               "pen_mm", "track_rad", "contacts", "us/step", "x_realtime");
   for (const auto& o : results.solvers) {
     if (!o.simulation) continue;
-    const physics::ScrewSimulationResult& r = *o.simulation;
+    const planner::ScrewSimulationResult& r = *o.simulation;
     std::printf("  %-16s %-10s %9.4f %9.4f %10.3f %9.4f %10.2e %9zu %8.1f %9.2f\n", o.label.c_str(),
-                physics::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
+                planner::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
                 1e3 * r.max_penetration_m, r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step,
                 r.real_time_factor);
     for (const auto& c : r.robot_scene_contacts) {

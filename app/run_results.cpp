@@ -274,22 +274,23 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene) {
   return out;
 }
 
-std::string SimulationCsv(const physics::ScrewSimulationResult& result) {
-  std::string out = "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m\n";
+std::string SimulationCsv(const planner::ScrewSimulationResult& result) {
+  std::string out =
+      "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m,bolt_state\n";
   for (const auto& sample : result.samples) {
     char time[40];
     std::snprintf(time, sizeof time, "%.17g", sample.time_s);
-    out += std::string(time) + "," + physics::to_string(sample.phase) + "," + std::to_string(sample.stroke);
+    out += std::string(time) + "," + planner::to_string(sample.phase) + "," + std::to_string(sample.stroke);
     for (double v : {sample.depth_m, sample.commanded_depth_m, sample.slip_deg, sample.tracking_error_rad,
                      sample.grip_force_n, sample.finger_m}) {
       Append(&out, v);  // ",value"
     }
-    out += "\n";
+    out += std::string(",") + planner::to_string(sample.bolt_state) + "\n";
   }
   return out;
 }
 
-nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
+nlohmann::json SimulationJson(const planner::ScrewSimulationResult& r) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const auto& c : r.robot_scene_contacts) {
     contacts.push_back({{"link", c.robot_link},
@@ -300,7 +301,7 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
                         {"max_force_n", c.max_force_n}});
   }
   nlohmann::json j;
-  j["status"] = physics::to_string(r.status);
+  j["status"] = planner::to_string(r.status);
   j["message"] = r.message;
   j["depth_m"] = r.depth_m;
   j["commanded_depth_m"] = r.commanded_depth_m;
@@ -310,6 +311,11 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
   j["max_contact_force_n"] = r.max_contact_force_n;
   j["max_grip_force_n"] = r.max_grip_force_n;
   j["max_tracking_error_rad"] = r.max_tracking_error_rad;
+  j["seated"] = r.seated;
+  j["seated_at_s"] = r.seated_at_s;
+  j["turn_while_seated_deg"] = r.turn_while_seated_deg;
+  j["stroke_start_s"] = r.stroke_start_s;
+  j["reset_start_s"] = r.reset_start_s;
   j["robot_scene_contacts"] = contacts;
   j["real_time_factor"] = r.real_time_factor;
   j["wall_real_time_factor"] = r.wall_real_time_factor;
@@ -344,11 +350,13 @@ nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec) {
   j["grip_force_n"] = spec.grip_force_n;
   j["finger_speed_m_s"] = spec.finger_speed_m_s;
   j["thread_friction_torque_nm"] = spec.thread_friction_torque_nm;
+  j["seating_torque_nm"] = spec.seating_torque_nm;
+  j["global_cfm"] = p.global_cfm;
   j["open_clearance_m"] = spec.open_clearance_m;
   j["speed_fraction"] = spec.options.speed_fraction;
   j["approach_lift_m"] = spec.options.approach_lift_m;
-  j["close_time_s"] = spec.options.close_time_s;
-  j["open_time_s"] = spec.options.open_time_s;
+  j["close_timeout_s"] = spec.options.close_timeout_s;
+  j["open_timeout_s"] = spec.options.open_timeout_s;
   j["gripper_urdf"] = spec.gripper_urdf;
   j["bolt_urdf"] = spec.bolt_urdf;
   return j;

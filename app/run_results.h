@@ -60,15 +60,16 @@ nlohmann::json SceneJson(const planner::SceneSpec& scene, const RobotGeometry& g
 std::string SceneTopViewCsv(const planner::SceneSpec& scene);
 
 /** simulation_<label>.csv: the physics run's time series, one row per sample: `time_s, phase, stroke,
- *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m`. */
-std::string SimulationCsv(const physics::ScrewSimulationResult& result);
+ *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m, bolt_state`
+ *  (threaded, seated, or off_helix / past_seat: states the thread forbids, whose depth is not a depth). */
+std::string SimulationCsv(const planner::ScrewSimulationResult& result);
 
 /** The per-solver object of metrics.json's `simulation` section: depth_m, commanded_depth_m,
  *  max_slip_deg_per_stroke, slip_deg_per_stroke, max_penetration_m, max_contact_force_n, max_grip_force_n,
  *  max_tracking_error_rad, robot_scene_contacts (a list of {link, obstacle, begin_s, end_s, max_depth_m,
  *  max_force_n}), real_time_factor (simulated over CPU time), wall_real_time_factor, us_per_step, steps,
  *  simulated_s, mlcp_fallbacks, status and message. */
-nlohmann::json SimulationJson(const physics::ScrewSimulationResult& result);
+nlohmann::json SimulationJson(const planner::ScrewSimulationResult& result);
 
 /** metrics.json's `simulation_settings`: the world's solver, step, iterations, gravity, friction,
  *  restitution, margins, gripper and thread figures and the parts' files. */

@@ -979,7 +979,7 @@ struct SimulateBuild {
 
 const Section<SimulateBuild>& SimulateSection() {
   using P = physics::PhysicsSettings;
-  using O = physics::ScrewSimulationOptions;
+  using O = planner::ScrewSimulationOptions;
   using S = planner::SimulationSpec;
   static const Section<SimulateBuild> s{{
       {"enabled", "false", "play every solver's trajectory in the Bullet world (also `srsplan run --simulate`)",
@@ -1032,7 +1032,7 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.settings.residual_threshold = internal::NonNegative(c.doc, n, f);
        }},
-      {"grip_force_n", Num(S{}.grip_force_n), "force of each finger's closing motor (N), up to the finger joint's effort",
+      {"grip_force_n", Num(S{}.grip_force_n), "force of each finger's closing motor (N), in (0, the finger joint's effort]",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) { b->spec.grip_force_n = internal::Positive(c.doc, n, f); }},
       {"finger_speed_m_s", Num(S{}.finger_speed_m_s), "closing and opening speed of each finger (m/s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
@@ -1041,6 +1041,10 @@ const Section<SimulateBuild>& SimulateSection() {
       {"thread_friction_torque_nm", Num(S{}.thread_friction_torque_nm), "friction torque of the thread (N m); the pitch is the task's",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.thread_friction_torque_nm = internal::NonNegative(c.doc, n, f);
+       }},
+      {"seating_torque_nm", Num(S{}.seating_torque_nm), "torque that turns the bolt further once its head bears on the plate (N m)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.seating_torque_nm = internal::NonNegative(c.doc, n, f);
        }},
       {"open_clearance_m", Num(S{}.open_clearance_m), "gap between each pad and the head when the gripper opens between strokes",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
@@ -1056,13 +1060,15 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.options.approach_lift_m = internal::NonNegative(c.doc, n, f);
        }},
-      {"close_time_s", Num(O{}.close_time_s), "time given to the gripper to close on the head (s)",
+      {"close_timeout_s", Num(O{}.close_timeout_s),
+       "most time given to the gripper to close: a stroke starts once both pads press with the grip force (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.close_time_s = internal::Positive(c.doc, n, f);
+         b->spec.options.close_timeout_s = internal::Positive(c.doc, n, f);
        }},
-      {"open_time_s", Num(O{}.open_time_s), "time given to the gripper to open (s)",
+      {"open_timeout_s", Num(O{}.open_timeout_s),
+       "most time given to the gripper to open: a reset starts once both fingers are open and clear of the head (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.open_time_s = internal::Positive(c.doc, n, f);
+         b->spec.options.open_timeout_s = internal::Positive(c.doc, n, f);
        }},
       {"gripper_urdf", "the bundled gripper_2f85 URDF", "the gripper (relative to the scenario file)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
@@ -1246,6 +1252,22 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
     planner::SimulationSpec sim = b->simulate.spec;
     if (sim.gripper_urdf.empty()) sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
     if (sim.bolt_urdf.empty()) sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
+    // grip_force_n's range is the gripper's: up to its finger joint's effort.
+    double effort = 0.0;
+    try {
+      for (const auto& link : physics::LoadPartModel(sim.gripper_urdf).links) {
+        if (link.joint == physics::PartJointKind::kPrismatic) {
+          effort = link.effort;
+          break;
+        }
+      }
+    } catch (const ModelError& e) {
+      doc.Fail("simulate.gripper_urdf", e.what());
+    }
+    if (!(sim.grip_force_n <= effort)) {
+      doc.Fail("simulate.grip_force_n", "expected a force in (0, " + Num(effort) + "] N (the finger joint's effort in " +
+                                            fs::path(sim.gripper_urdf).filename().string() + "), got " + Num(sim.grip_force_n));
+    }
     s.spec.simulate = sim;
   }
   for (const auto& entry : s.spec.solvers) {

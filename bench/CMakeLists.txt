@@ -30,8 +30,14 @@ if(SRSPLAN_BUILD_BENCHMARKS)
   srsplan_warnings(srsplan_scene_benchmark)
 endif()
 
-# The physics check of the screw scenario per solver and constraint solver, and where the step time goes.
-add_executable(srsplan_physics_benchmark physics_benchmark.cpp)
-target_link_libraries(srsplan_physics_benchmark PRIVATE srsplan_app_core srsplan::planner srsplan::physics)
+# The physics check of the screw scenario per solver and constraint solver, the step cost against a plain
+# Bullet arm + gripper (plain_bullet_arm.cpp uses Bullet directly, for that comparison), and the thread and
+# pad experiments of each option (--study).
+find_package(PkgConfig QUIET)
+pkg_check_modules(BENCH_BULLET_F64 REQUIRED IMPORTED_TARGET bullet-float64)
+add_executable(srsplan_physics_benchmark physics_benchmark.cpp physics_study.cpp plain_bullet_arm.cpp)
+target_link_libraries(srsplan_physics_benchmark PRIVATE srsplan_app_core srsplan::planner srsplan::physics
+                      PkgConfig::BENCH_BULLET_F64)
 target_compile_definitions(srsplan_physics_benchmark PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srsplan_warnings(srsplan_physics_benchmark)
+

@@ -9,6 +9,7 @@ add_library(srsplan_planner
   scene_steps.cpp
   q0_search.cpp
   random_scene.cpp
+  screw_sequence.cpp
   simulation_step.cpp
 )
 add_library(srsplan::planner ALIAS srsplan_planner)

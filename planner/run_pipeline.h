@@ -19,7 +19,6 @@
 #include "planner/simulation_spec.h"
 #include "scene/collision_world.h"
 #include "scene/obstacle.h"
-#include "scene/physics/screw_simulation.h"
 #include "scene/robot_geometry.h"
 #include "scene/trajectory_clearance.h"
 
@@ -94,7 +93,7 @@ struct SolverOutcome {
   /** With `q0: auto`: what the search chose. */
   std::optional<Q0SearchResult> q0_search;
   /** The physics check of the solution (the simulate step, issue 11); unset when not simulated. */
-  std::optional<physics::ScrewSimulationResult> simulation;
+  std::optional<ScrewSimulationResult> simulation;
 };
 
 /** What a run produced. */

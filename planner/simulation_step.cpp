@@ -37,10 +37,10 @@ class SimulationStep final : public RunStep {
     }
     for (SolverOutcome& outcome : results->solvers) {
       if (progress) progress("simulate", outcome.label, 0, 1);
-      physics::ScrewSimulationInput input =
+      ScrewSimulationInput input =
           MakeScrewSimulationInput(spec, sim, gripper, bolt, *geometry, outcome.solution);
-      outcome.simulation = physics::SimulateScrewTask(input);
-      if (outcome.simulation->status == physics::ScrewSimulationStatus::kWorldInvalid) {
+      outcome.simulation = SimulateScrewTask(input);
+      if (outcome.simulation->status == ScrewSimulationStatus::kWorldInvalid) {
         throw RunSpecError("simulate", outcome.simulation->message);
       }
       if (progress) progress("simulate", outcome.label, 1, 1);
@@ -50,13 +50,13 @@ class SimulationStep final : public RunStep {
 
 }  // namespace
 
-physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
+ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
                                                        const physics::PartModel& gripper,
                                                        const physics::PartModel& bolt,
                                                        const RobotGeometry& geometry, const PathSolution& solution) {
   const auto* task = std::get_if<ScrewTask>(&spec.task);
   if (!task) throw RunSpecError("simulate", "the physics world plays screw tasks only (task.kind: screw)");
-  physics::ScrewSimulationInput input;
+  ScrewSimulationInput input;
   input.world.robot = spec.model;
   input.world.geometry = &geometry;
   input.world.settings = sim.settings;
@@ -74,6 +74,7 @@ physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, cons
   b.part = bolt;
   b.pitch_m = task->pitch_m;
   b.friction_torque_nm = sim.thread_friction_torque_nm;
+  b.seating_torque_nm = sim.seating_torque_nm;
   input.world.bolt = b;
   for (const auto& p : solution.points) input.q.push_back(p.q);
   input.strokes = task->strokes;

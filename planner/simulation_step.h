@@ -11,7 +11,7 @@ namespace srsplan::planner {
 
 /** The simulation input of one solver's solution of a screw run (obstacles: the spec's scene). Throws RunSpecError("simulate...")
  *  when the task is not a screw task; the parts' URDFs must load (ModelError names the file). */
-physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
+ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
                                                        const physics::PartModel& gripper,
                                                        const physics::PartModel& bolt,
                                                        const RobotGeometry& geometry, const PathSolution& solution);

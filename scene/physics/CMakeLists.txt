@@ -11,7 +11,6 @@ endif()
 add_library(srsplan_physics
   part_model.cpp
   physics_world.cpp
-  screw_simulation.cpp
 )
 add_library(srsplan::physics ALIAS srsplan_physics)
 target_compile_features(srsplan_physics PUBLIC cxx_std_17)

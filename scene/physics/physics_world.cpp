@@ -59,6 +59,14 @@ const char* to_string(BuildStatus status) {
 
 namespace {
 
+// The head bears on the plate when the helix puts the slide within this of the seat (m).
+constexpr double kSeatTolerance_m = 1e-12;
+
+// The closing fingers' momentum at the head, as a fraction of the motor's impulse per step, and the
+// time constant of their slow-down before it (s).
+constexpr double kTouchImpulseFraction = 0.1;
+constexpr double kFingerBrakeTime_s = 0.02;
+
 // Impulse bound of the gear constraints (N s or N m s per step): never reached, the coupling is rigid.
 constexpr double kGearMaxImpulse = 1e4;
 
@@ -75,6 +83,8 @@ enum class Category { kArm, kGripper, kFinger, kBolt, kCarrier, kPlate, kObstacl
 struct ColliderInfo {
   Category category;
   std::string name;
+  // Which finger (0, 1) for a finger's collider, else -1.
+  int finger{-1};
 };
 
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
@@ -124,6 +134,18 @@ Principal PrincipalFrame(const BodyInertia& inertia) {
   return p;
 }
 
+// The bolt head's diameter: its widest cylinder (and that cylinder's centre in the link frame).
+double WidestCylinderDiameter(const PartLink& link, Eigen::Vector3d* center) {
+  double best = 0.0;
+  for (const auto& c : link.collisions) {
+    if (c.kind == PartCollision::Kind::kCylinder && 2.0 * c.dimensions_m.x() > best) {
+      best = 2.0 * c.dimensions_m.x();
+      if (center) *center = c.X_LS.translation();
+    }
+  }
+  return best;
+}
+
 enum class LinkJoint { kFixed, kPrismatic, kRevolute };
 
 // Sets up link `i` of `mb`: its joint frame J at X_PcJ in the parent's link (principal) frame at q = 0,
@@ -151,6 +173,48 @@ void SetupLink(btMultiBody* mb, int i, int parent, const Eigen::Isometry3d& X_Pc
   }
 }
 
+// q_a + ratio q_b = 0 between two one-dof joints of one multibody, held by one row whose Jacobian is
+// all in the multibody's own columns. Bullet's btMultiBodyGearConstraint splits the row into an A part
+// and a B part; its MLCP solver assembles the row's diagonal without their cross term, so that every
+// MLCP solve of a world with a gear failed and fell back to sequential impulse. Position error is
+// corrected by `erp` times Bullet's m_erp per step, like the gear.
+class JointCoupling final : public btMultiBodyConstraint {
+ public:
+  JointCoupling(btMultiBody* mb, int link_a, int link_b, double ratio, double erp)
+      : btMultiBodyConstraint(mb, mb, link_a, link_b, 1, false, MULTIBODY_CONSTRAINT_GEAR), ratio_(ratio), erp_(erp) {}
+
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1.0;
+    jacobianA(0)[6 + m_bodyA->getLink(m_linkB).m_dofOffset] = ratio_;
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override { return m_bodyA->getLink(m_linkA).m_collider->getIslandTag(); }
+  int getIslandIdB() const override { return m_bodyA->getLink(m_linkB).m_collider->getIslandTag(); }
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    if (m_maxAppliedImpulse == 0.0) return;
+    const double error = m_bodyA->getJointPos(m_linkA) + ratio_ * m_bodyA->getJointPos(m_linkB);
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(row, data, jacobianA(0), jacobianB(0), zero, zero, zero, zero, erp_ * error, info,
+                            -m_maxAppliedImpulse, m_maxAppliedImpulse);
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+    row.m_contactNormal1.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_relpos1CrossNormal.setZero();
+    row.m_relpos2CrossNormal.setZero();
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  double ratio_;
+  double erp_;
+};
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
@@ -172,6 +236,18 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBody> bolt;
   std::vector<ColliderInfo> infos;
 
+  // Bullet's world frame S in the robot's base frame B: the hole frame when there is a bolt, so that the
+  // hole's axis is Bullet's z. Bullet chooses the first friction direction of a contact with a normal
+  // off z in the x-y plane (btPlaneSpace1): the pads' normals are normal to the axis, so the first
+  // direction is the head's turning direction and the second its axis, and the MLCP's per-direction
+  // bound is Coulomb's for the torque about the axis.
+  Eigen::Isometry3d X_BS{Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d X_SB{Eigen::Isometry3d::Identity()};
+  // A Bullet transform (in S) in the base frame, and a base-frame pose or direction in S.
+  Eigen::Isometry3d ToBase(const btTransform& X) const { return X_BS * FromBt(X); }
+  btTransform ToS(const Eigen::Isometry3d& X_B) const { return ToBt(X_SB * X_B); }
+  btVector3 DirToS(const Eigen::Vector3d& v_B) const { return ToBt(X_SB.linear() * v_B); }
+
   int n{0};
   // Principal frame of each robot multibody link (arm links 0..n-1, then palm and fingers).
   std::vector<Eigen::Isometry3d> robot_X_JC;
@@ -179,6 +255,11 @@ struct PhysicsWorld::Impl {
   int palm_link{-1};
   std::array<int, 2> finger_links{-1, -1};
   std::array<btMultiBodyJointMotor*, 2> finger_motors{nullptr, nullptr};
+  double finger_mass{0.0};
+  // Whether each finger's pad pressed on the bolt on the last step.
+  std::array<bool, 2> pad_touching{false, false};
+  // Finger position where the pads touch a centred bolt head (the closed limit without a bolt).
+  double finger_touch{0.0};
   double finger_lower{0.0};
   double finger_upper{0.0};
   Eigen::Isometry3d X_GT_tcp{Eigen::Isometry3d::Identity()};
@@ -187,7 +268,18 @@ struct PhysicsWorld::Impl {
   std::array<Eigen::Isometry3d, 2> bolt_X_JC;
   // A free bolt's frame at its q = 0 pose.
   Eigen::Isometry3d bolt_X_WB0{Eigen::Isometry3d::Identity()};
+  // The thread: slide = helix_k * turn above the seat (right-hand: both decrease going in).
+  btMultiBodyConstraint* bolt_gear{nullptr};
+  btMultiBodyJointMotor* thread_motor{nullptr};
+  btMultiBodyJointMotor* seat_lock{nullptr};
+  double helix_k{0.0};
+  double seat_slide{0.0};
+  // Joint-space masses of the slide (kg) and the turn (kg m^2), armature included.
+  double slide_mass{0.0};
+  double turn_inertia{0.0};
+  bool seated{false};
   double pending_bolt_torque{0.0};
+  double pending_bolt_force{0.0};
   double time{0.0};
 
   ~Impl() {
@@ -225,8 +317,8 @@ struct PhysicsWorld::Impl {
     return nullptr;
   }
 
-  int AddInfo(Category category, const std::string& name) {
-    infos.push_back({category, name});
+  int AddInfo(Category category, const std::string& name, int finger = -1) {
+    infos.push_back({category, name, finger});
     return static_cast<int>(infos.size()) - 1;
   }
 
@@ -236,7 +328,7 @@ struct PhysicsWorld::Impl {
     col->setCollisionShape(shape);
     col->setFriction(spec.settings.friction);
     col->setRestitution(spec.settings.restitution);
-    col->setUserIndex(AddInfo(info.category, info.name));
+    col->setUserIndex(AddInfo(info.category, info.name, info.finger));
     world->addCollisionObject(col.get(), group, mask);
     if (link < 0) {
       mb->setBaseCollider(col.get());
@@ -309,15 +401,22 @@ struct PhysicsWorld::Impl {
     constraints.push_back(std::move(limit));
   }
 
-  void AddGear(btMultiBody* mb, int link_a, int link_b, double ratio) {
-    auto gear = std::make_unique<btMultiBodyGearConstraint>(mb, link_a, mb, link_b, btVector3(0, 0, 0),
-                                                            btVector3(0, 0, 0), btMatrix3x3::getIdentity(),
-                                                            btMatrix3x3::getIdentity());
-    gear->setGearRatio(ratio);
-    gear->setErp(spec.settings.gear_erp);
+  btMultiBodyConstraint* AddGear(btMultiBody* mb, int link_a, int link_b, double ratio) {
+    std::unique_ptr<btMultiBodyConstraint> gear;
+    if (spec.settings.bullet_gear_constraint) {
+      auto bullet = std::make_unique<btMultiBodyGearConstraint>(mb, link_a, mb, link_b, btVector3(0, 0, 0), btVector3(0, 0, 0),
+                                                                btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+      bullet->setGearRatio(ratio);
+      bullet->setErp(spec.settings.gear_erp);
+      gear = std::move(bullet);
+    } else {
+      gear = std::make_unique<JointCoupling>(mb, link_a, link_b, ratio, spec.settings.gear_erp);
+    }
     gear->setMaxAppliedImpulse(kGearMaxImpulse);
-    world->addMultiBodyConstraint(gear.get());
+    btMultiBodyConstraint* raw = gear.get();
+    world->addMultiBodyConstraint(raw);
     constraints.push_back(std::move(gear));
+    return raw;
   }
 
   void UpdateTransforms(btMultiBody* mb) {
@@ -328,8 +427,14 @@ struct PhysicsWorld::Impl {
   }
 
   Eigen::Isometry3d LinkFrame(const btMultiBody* mb, int link, const Eigen::Isometry3d& X_JC) const {
-    return FromBt(mb->getLinkCollider(link)->getWorldTransform()) * X_JC.inverse();
+    return ToBase(mb->getLinkCollider(link)->getWorldTransform()) * X_JC.inverse();
   }
+
+  // The threaded bolt's state before a step: seat, thread friction, applied loads.
+  void PrepareBolt(double dt);
+  // After a step: the slide back on the helix (or on the seat).
+  void ProjectBolt();
+  void SetBoltJoints(double slide, double turn, double slide_vel, double turn_vel);
 
   std::string BuildRobot();
   std::string BuildBolt();
@@ -343,7 +448,7 @@ std::string PhysicsWorld::Impl::BuildRobot() {
   const int num_gripper_links = spec.gripper ? 3 : 0;
   const double dt = spec.settings.time_step_s;
   robot = std::make_unique<btMultiBody>(n + num_gripper_links, 0.0, btVector3(0, 0, 0), true, false);
-  robot->setBaseWorldTransform(btTransform::getIdentity());
+  robot->setBaseWorldTransform(ToS(Eigen::Isometry3d::Identity()));
 
   std::vector<Principal> principal;
   Eigen::Isometry3d X_prev_JC = Eigen::Isometry3d::Identity();  // the base frame is its own link frame
@@ -415,14 +520,23 @@ std::string PhysicsWorld::Impl::BuildRobot() {
       const PartLink& link = part.links[static_cast<std::size_t>(finger_part[static_cast<std::size_t>(k)])];
       const int bl = finger_links[static_cast<std::size_t>(k)];
       AddCollider(robot.get(), bl, Compound(part_shapes(link), robot_X_JC[static_cast<std::size_t>(bl)]),
-                  {Category::kFinger, link.name}, kGroupGripper, arm_mask);
+                  {Category::kFinger, link.name, k}, kGroupGripper, arm_mask);
+
       AddLimit(robot.get(), bl, link.lower, link.upper);
       finger_motors[static_cast<std::size_t>(k)] = AddMotor(robot.get(), bl, spec.gripper->grip_force_n);
+      finger_mass += link.inertia.mass_kg;
     }
     const PartLink& second = part.links[static_cast<std::size_t>(finger_part[1])];
     AddGear(robot.get(), finger_links[0], finger_links[1], -second.mimic_multiplier);
     finger_lower = spec.gripper->open_position_m.value_or(part.links[static_cast<std::size_t>(finger_part[0])].lower);
     finger_upper = part.links[static_cast<std::size_t>(finger_part[0])].upper;
+    finger_touch = finger_upper;
+    if (spec.bolt && spec.bolt->part.links.size() >= 3) {
+      const double opening = (part.links[static_cast<std::size_t>(finger_part[0])].X_PL.translation() -
+                              part.links[static_cast<std::size_t>(finger_part[1])].X_PL.translation())
+                                 .norm();
+      finger_touch = 0.5 * (opening - WidestCylinderDiameter(spec.bolt->part.links[2], nullptr));
+    }
   }
   (void)dt;
   return {};
@@ -435,7 +549,7 @@ std::string PhysicsWorld::Impl::BuildFreeBolt() {
   std::vector<std::pair<btCollisionShape*, Eigen::Isometry3d>> plate, body;
   for (const auto& c : part.links[0].collisions) plate.push_back({PartShape(c), c.X_LS});
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, Compound(plate, Eigen::Isometry3d::Identity()));
-  info.m_startWorldTransform = ToBt(mount.X_WH);
+  info.m_startWorldTransform = ToS(mount.X_WH);
   info.m_friction = spec.settings.friction;
   info.m_restitution = spec.settings.restitution;
   auto plate_body = std::make_unique<btRigidBody>(info);
@@ -448,7 +562,7 @@ std::string PhysicsWorld::Impl::BuildFreeBolt() {
   bolt = std::make_unique<btMultiBody>(0, pt.mass, ToBt(pt.moments), false, false);
   bolt_X_JC = {Eigen::Isometry3d::Identity(), pt.X_JC};
   bolt_X_WB0 = mount.X_WH * part.links[1].X_PL * turn.X_PL;
-  bolt->setBaseWorldTransform(ToBt(bolt_X_WB0 * pt.X_JC));
+  bolt->setBaseWorldTransform(ToS(bolt_X_WB0 * pt.X_JC));
   bolt->finalizeMultiDof();
   world->addMultiBody(bolt.get());
   Configure(bolt.get());
@@ -464,11 +578,18 @@ std::string PhysicsWorld::Impl::BuildBolt() {
   if (mount.free) return BuildFreeBolt();
   const PartModel& part = mount.part;
   bolt = std::make_unique<btMultiBody>(2, 0.0, btVector3(0, 0, 0), true, false);
-  bolt->setBaseWorldTransform(ToBt(mount.X_WH));
+  bolt->setBaseWorldTransform(ToS(mount.X_WH));
   const PartLink& slide = part.links[1];
   const PartLink& turn = part.links[2];
-  const Principal ps = PrincipalFrame(slide.inertia);
-  const Principal pt = PrincipalFrame(turn.inertia);
+  // Armature: weightless mass on the slide (its weight is cancelled in PrepareBolt), reflected inertia
+  // about the turn axis (a rank-one term about the axis: for a link that only turns about it, exactly
+  // the joint's armature).
+  BodyInertia slide_inertia = slide.inertia;
+  slide_inertia.mass_kg += mount.slide_armature_kg;
+  BodyInertia turn_inertia_body = turn.inertia;
+  turn_inertia_body.I_C += mount.turn_armature_kg_m2 * turn.axis * turn.axis.transpose();
+  const Principal ps = PrincipalFrame(slide_inertia);
+  const Principal pt = PrincipalFrame(turn_inertia_body);
   SetupLink(bolt.get(), 0, -1, slide.X_PL, LinkJoint::kPrismatic, slide.axis, ps);
   SetupLink(bolt.get(), 1, 0, ps.X_JC.inverse() * turn.X_PL, LinkJoint::kRevolute, turn.axis, pt);
   bolt_X_JC = {ps.X_JC, pt.X_JC};
@@ -486,13 +607,80 @@ std::string PhysicsWorld::Impl::BuildBolt() {
   AddCollider(bolt.get(), 0, Compound(carrier, ps.X_JC), {Category::kCarrier, slide.name}, kGroupNone, 0);
   AddCollider(bolt.get(), 1, Compound(body, pt.X_JC), {Category::kBolt, turn.name}, kGroupBolt,
               kGroupArm | kGroupGripper | kGroupObstacle);
-  AddLimit(bolt.get(), 0, slide.lower, slide.upper);
+  // The seat (the slide's lower limit) is kept by PrepareBolt/ProjectBolt; the upper limit (the bolt
+  // unscrewed to the end of the thread) by Bullet.
+  seat_slide = slide.lower;
+  AddLimit(bolt.get(), 0, slide.lower - 1.0, slide.upper);
   // The helical joint: the gear enforces qdot_slide + ratio qdot_turn = 0, so ratio = -pitch / 2 pi
   // makes the slide advance by the pitch per turn (measured on Bullet 3.24, see issue 11).
-  AddGear(bolt.get(), 0, 1, -mount.pitch_m / (2.0 * M_PI));
-  AddMotor(bolt.get(), 1, mount.friction_torque_nm);
+  helix_k = mount.pitch_m / (2.0 * M_PI);
+  bolt_gear = AddGear(bolt.get(), 0, 1, -helix_k);
+  thread_motor = AddMotor(bolt.get(), 1, 0.0);
+  seat_lock = AddMotor(bolt.get(), 0, 0.0);
+  slide_mass = ps.mass + pt.mass;
+  const Eigen::Vector3d c_perp = turn.inertia.p_BC - turn.inertia.p_BC.dot(turn.axis) * turn.axis;
+  turn_inertia = turn.axis.dot(turn_inertia_body.I_C * turn.axis) + turn.inertia.mass_kg * c_perp.squaredNorm();
   UpdateTransforms(bolt.get());
   return {};
+}
+
+void PhysicsWorld::Impl::SetBoltJoints(double slide, double turn, double slide_vel, double turn_vel) {
+  bolt->setJointPos(0, slide);
+  bolt->setJointPos(1, turn);
+  bolt->setJointVel(0, slide_vel);
+  bolt->setJointVel(1, turn_vel);
+  UpdateTransforms(bolt.get());
+}
+
+void PhysicsWorld::Impl::PrepareBolt(double dt) {
+  const BoltMount& mount = *spec.bolt;
+  const double turn = bolt->getJointPos(1);
+  seated = helix_k * turn <= seat_slide + kSeatTolerance_m;
+  const double bound = seated ? mount.seating_torque_nm : mount.friction_torque_nm;
+  bolt_gear->setMaxAppliedImpulse(seated ? 0.0 : kGearMaxImpulse);
+  seat_lock->setMaxAppliedImpulse(seated ? kGearMaxImpulse : 0.0);
+  if (mount.thread_friction == ThreadFriction::kMotor) {
+    thread_motor->setMaxAppliedImpulse(bound * dt);
+  } else {
+    thread_motor->setMaxAppliedImpulse(0.0);
+    const double w = bolt->getJointVel(1);
+    bolt->addJointTorque(1, -bound * std::clamp(w / mount.explicit_regularisation_rad_s, -1.0, 1.0));
+  }
+  if (mount.slide_armature_kg > 0.0) {
+    // The armature has inertia, not weight.
+    bolt->addLinkForce(0, -DirToS(spec.settings.gravity_m_s2) * mount.slide_armature_kg);
+  }
+  if (pending_bolt_torque != 0.0) bolt->addJointTorque(1, pending_bolt_torque);
+  if (pending_bolt_force != 0.0) bolt->addJointTorque(0, pending_bolt_force);
+}
+
+void PhysicsWorld::Impl::ProjectBolt() {
+  double s = bolt->getJointPos(0), t = bolt->getJointPos(1);
+  double vs = bolt->getJointVel(0), vt = bolt->getJointVel(1);
+  if (!spec.bolt->project_helix) return;
+  if (!seated) {
+    // The least change in kinetic-energy metric that puts (slide, turn) on slide = k turn: the impulse
+    // of a rigid helix (the constraint's direction M^-1 J^T with J = [1, -k]).
+    const double ws = 1.0 / slide_mass, wt = helix_k * helix_k / turn_inertia;
+    const double e = s - helix_k * t, ev = vs - helix_k * vt;
+    s -= e * ws / (ws + wt);
+    t += e * (helix_k / turn_inertia) / (ws + wt);
+    vs -= ev * ws / (ws + wt);
+    vt += ev * (helix_k / turn_inertia) / (ws + wt);
+  }
+  if (helix_k * t <= seat_slide) {
+    if (!seated) {
+      // The head lands on the plate within this step: the turn stops where the helix meets the seat.
+      t = seat_slide / helix_k;
+      vt = 0.0;
+    }
+    s = seat_slide;
+    vs = 0.0;
+  } else if (seated) {
+    s = helix_k * t;
+    vs = helix_k * vt;
+  }
+  SetBoltJoints(s, t, vs, vt);
 }
 
 void PhysicsWorld::Impl::BuildObstacles() {
@@ -523,7 +711,7 @@ void PhysicsWorld::Impl::BuildObstacles() {
       }
     }
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape);
-    info.m_startWorldTransform = ToBt(o.X_BO);
+    info.m_startWorldTransform = ToS(o.X_BO);
     info.m_friction = spec.settings.friction;
     info.m_restitution = spec.settings.restitution;
     auto body = std::make_unique<btRigidBody>(info);
@@ -557,19 +745,6 @@ std::string ValidateSettings(const PhysicsSettings& s) {
   if (!s.gravity_m_s2.allFinite()) return "gravity_m_s2: expected three finite numbers";
   if (!(s.residual_threshold >= 0.0)) return bad("residual_threshold", "a non-negative number", s.residual_threshold);
   return {};
-}
-
-// Distance between the two fingers' pad faces (their joint origins) at q = 0, and the bolt head's
-// diameter (its widest cylinder).
-double WidestCylinderDiameter(const PartLink& link, Eigen::Vector3d* center) {
-  double best = 0.0;
-  for (const auto& c : link.collisions) {
-    if (c.kind == PartCollision::Kind::kCylinder && 2.0 * c.dimensions_m.x() > best) {
-      best = 2.0 * c.dimensions_m.x();
-      if (center) *center = c.X_LS.translation();
-    }
-  }
-  return best;
 }
 
 std::string ValidateParts(const WorldSpec& spec) {
@@ -665,6 +840,10 @@ PhysicsWorld::BuildResult PhysicsWorld::Build(const WorldSpec& spec) {
   auto impl = std::make_unique<Impl>();
   impl->spec = spec;
   Impl& w = *impl;
+  if (spec.bolt) {
+    w.X_BS = spec.bolt->X_WH;
+    w.X_SB = w.X_BS.inverse();
+  }
   w.config = std::make_unique<btDefaultCollisionConfiguration>();
   w.dispatcher = std::make_unique<btCollisionDispatcher>(w.config.get());
   w.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -678,12 +857,18 @@ PhysicsWorld::BuildResult PhysicsWorld::Build(const WorldSpec& spec) {
   }
   w.world = std::make_unique<btMultiBodyDynamicsWorld>(w.dispatcher.get(), w.broadphase.get(), w.solver.get(),
                                                        w.config.get());
-  w.world->setGravity(ToBt(spec.settings.gravity_m_s2));
+  w.world->setGravity(w.DirToS(spec.settings.gravity_m_s2));
   w.world->getSolverInfo().m_numIterations = spec.settings.solver_iterations;
   w.world->getSolverInfo().m_leastSquaresResidualThreshold = spec.settings.residual_threshold;
-  if (spec.settings.articulated_warm_start) w.world->getSolverInfo().m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  btContactSolverInfo& info = w.world->getSolverInfo();
+  if (spec.settings.articulated_warm_start) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
+  if (!spec.settings.cone_friction) info.m_solverMode &= ~SOLVER_USE_2_FRICTION_DIRECTIONS;
+  info.m_globalCfm = spec.settings.global_cfm;
+  info.m_numNonContactInnerIterations = spec.settings.non_contact_inner_iterations;
+  info.m_splitImpulse = spec.settings.split_impulse ? 1 : 0;
   w.BuildRobot();
   if (spec.bolt) w.BuildBolt();
+
   w.BuildObstacles();
   result.world.reset(new PhysicsWorld(std::move(impl)));
   result.world->ResetRobot(Eigen::VectorXd::Zero(model.num_joints()));
@@ -734,7 +919,7 @@ Eigen::VectorXd PhysicsWorld::joint_velocities() const {
 std::vector<Eigen::Isometry3d> PhysicsWorld::BodyFrames() const {
   const Impl& w = *impl_;
   std::vector<Eigen::Isometry3d> out;
-  out.push_back(FromBt(w.robot->getBaseWorldTransform()));
+  out.push_back(w.ToBase(w.robot->getBaseWorldTransform()));
   for (int i = 0; i < w.n; ++i) out.push_back(w.LinkFrame(w.robot.get(), i, w.robot_X_JC[static_cast<std::size_t>(i)]));
   out.push_back(out.back() * w.spec.robot->X_NT());
   return out;
@@ -754,6 +939,8 @@ double PhysicsWorld::finger_position_m() const {
   return impl_->finger_links[0] < 0 ? 0.0 : impl_->robot->getJointPos(impl_->finger_links[0]);
 }
 
+double PhysicsWorld::finger_open_position_m() const { return impl_->finger_lower; }
+
 bool PhysicsWorld::bolt_is_free() const { return impl_->spec.bolt && impl_->spec.bolt->free; }
 
 double PhysicsWorld::bolt_slide_m() const {
@@ -770,11 +957,24 @@ double PhysicsWorld::bolt_turn_rad() const {
 }
 
 void PhysicsWorld::ApplyBoltTorque(double torque_nm) { impl_->pending_bolt_torque += torque_nm; }
+void PhysicsWorld::ApplyBoltForce(double force_n) { impl_->pending_bolt_force += force_n; }
+
+void PhysicsWorld::ResetBolt(double turn_rad) {
+  Impl& w = *impl_;
+  if (!w.bolt || bolt_is_free()) return;
+  w.SetBoltJoints(std::max(w.seat_slide, w.helix_k * turn_rad), turn_rad, 0.0, 0.0);
+}
+
+double PhysicsWorld::bolt_seat_slide_m() const { return impl_->seat_slide; }
+bool PhysicsWorld::bolt_seated() const {
+  return impl_->bolt && !bolt_is_free() &&
+         impl_->helix_k * impl_->bolt->getJointPos(1) <= impl_->seat_slide + kSeatTolerance_m;
+}
 
 Eigen::Isometry3d PhysicsWorld::BoltFrame() const {
   const Impl& w = *impl_;
   if (!w.bolt) return Eigen::Isometry3d::Identity();
-  if (bolt_is_free()) return FromBt(w.bolt->getBaseWorldTransform()) * w.bolt_X_JC[1].inverse();
+  if (bolt_is_free()) return w.ToBase(w.bolt->getBaseWorldTransform()) * w.bolt_X_JC[1].inverse();
   return w.LinkFrame(w.bolt.get(), 1, w.bolt_X_JC[1]);
 }
 
@@ -782,23 +982,54 @@ StepContacts PhysicsWorld::Step() {
   Impl& w = *impl_;
   const double dt = w.spec.settings.time_step_s;
   if (w.finger_links[0] >= 0) {
-    // Each finger runs at the commanded speed towards its closed (upper) or open (lower) limit, the
-    // motor's force bounded by the grip force: once the pads touch the head, each presses with it.
+    // Each finger runs at the commanded speed towards its closed (upper) or open (lower) limit, its
+    // motor's force bounded by the grip force. Closing, the fingers slow down over the last millimetres
+    // before the head (where a centred head is touched) to a touch speed whose momentum, m v, is a tenth
+    // of the motor's impulse per step, so that the pads meet the head without a knock harder than the
+    // grip force; a finger whose pad touched the head on the last step presses with the grip force itself
+    // (force control: a velocity motor stalled on a rigid contact reaches its bound only if the solver's
+    // iterations carry enough impulse, which at low speed they do not).
+    const double grip = w.spec.gripper->grip_force_n;
     const double speed = w.spec.gripper->finger_speed_m_s;
-    const double target = w.gripper_command == GripperCommand::kClose ? w.finger_upper : w.finger_lower;
+    const double touch_speed = std::min(speed, kTouchImpulseFraction * grip * dt / w.finger_mass);
+    const bool close = w.gripper_command == GripperCommand::kClose;
+    const double target = close ? w.finger_upper : w.finger_lower;
     for (int k = 0; k < 2; ++k) {
-      const int link = w.finger_links[static_cast<std::size_t>(k)];
-      const double v = std::clamp(w.spec.settings.position_gain * (target - w.robot->getJointPos(link)) / dt, -speed, speed);
-      w.finger_motors[static_cast<std::size_t>(k)]->setVelocityTarget(v, 1.0);
+      const std::size_t ks = static_cast<std::size_t>(k);
+      const int link = w.finger_links[ks];
+      const double q = w.robot->getJointPos(link);
+      if (close && w.pad_touching[ks]) {
+        w.finger_motors[ks]->setMaxAppliedImpulse(0.0);
+        w.robot->addJointTorque(link, grip);
+        continue;
+      }
+      double v = std::clamp(w.spec.settings.position_gain * (target - q) / dt, -speed, speed);
+      if (close) v = std::min(v, std::max(touch_speed, (w.finger_touch - q) / kFingerBrakeTime_s));
+      w.finger_motors[ks]->setMaxAppliedImpulse(grip * dt);
+      w.finger_motors[ks]->setVelocityTarget(v, 1.0);
     }
   }
-  if (w.bolt && w.pending_bolt_torque != 0.0 && !bolt_is_free()) w.bolt->addJointTorque(1, w.pending_bolt_torque);
+  if (w.bolt && bolt_is_free()) {
+    const Eigen::Vector3d z = w.spec.bolt->X_WH.linear().col(2);
+    w.bolt->addBaseTorque(w.DirToS(z * w.pending_bolt_torque));
+    w.bolt->addBaseForce(w.DirToS(z * w.pending_bolt_force));
+  } else if (w.bolt) {
+    w.PrepareBolt(dt);
+  }
   w.pending_bolt_torque = 0.0;
+  w.pending_bolt_force = 0.0;
+  {
+    btDispatcher* d = w.world->getDispatcher();
+    for (int m = 0; m < d->getNumManifolds(); ++m) {
+      btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
+      if (w.spec.settings.fresh_contacts) manifold->clearManifold();
+    }
+  }
   w.world->stepSimulation(dt, 0, dt);
+  if (w.bolt && !bolt_is_free()) w.ProjectBolt();
   w.time += dt;
 
   StepContacts out;
-  double grip_impulse = 0.0;
   btDispatcher* dispatcher = w.world->getDispatcher();
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
@@ -810,8 +1041,10 @@ StepContacts PhysicsWorld::Step() {
     const ColliderInfo* b = &w.infos[static_cast<std::size_t>(ib)];
     double depth = 0.0;
     double impulse_sum = 0.0;
+    double nearest = kFarGap_m;
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
+      nearest = std::min(nearest, std::max(0.0, static_cast<double>(point.getDistance())));
       if (point.getDistance() >= 0.0 && point.getAppliedImpulse() <= 0.0) continue;
       depth = std::max(depth, -point.getDistance());
       impulse_sum += point.getAppliedImpulse();
@@ -819,7 +1052,11 @@ StepContacts PhysicsWorld::Step() {
     }
     out.max_penetration_m = std::max(out.max_penetration_m, depth);
     if (b->category == Category::kFinger || b->category == Category::kObstacle) std::swap(a, b);
-    if (a->category == Category::kFinger && b->category == Category::kBolt) grip_impulse += impulse_sum;
+    if (a->category == Category::kFinger && b->category == Category::kBolt && a->finger >= 0) {
+      out.pad_force_n[static_cast<std::size_t>(a->finger)] += impulse_sum / dt;
+      double& gap = out.pad_gap_m[static_cast<std::size_t>(a->finger)];
+      gap = std::min(gap, impulse_sum > 0.0 ? 0.0 : nearest);
+    }
     const bool robot_a = a->category == Category::kArm || a->category == Category::kGripper || a->category == Category::kFinger;
     const bool robot_b = b->category == Category::kArm || b->category == Category::kGripper || b->category == Category::kFinger;
     if ((robot_a && b->category == Category::kObstacle) || (robot_b && a->category == Category::kObstacle)) {
@@ -830,7 +1067,8 @@ StepContacts PhysicsWorld::Step() {
       }
     }
   }
-  out.grip_force_n = 0.5 * grip_impulse / dt;
+  out.grip_force_n = 0.5 * (out.pad_force_n[0] + out.pad_force_n[1]);
+  for (std::size_t k = 0; k < 2; ++k) w.pad_touching[k] = out.pad_force_n[k] > 0.0;
   return out;
 }
 

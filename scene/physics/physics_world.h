@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,8 +15,9 @@
 
 namespace srsplan::physics {
 
-/** Bullet's constraint solvers offered: sequential impulse (projected Gauss-Seidel) or the MLCP
- *  formulation solved by Dantzig's pivoting method (which falls back to PGS when it fails). */
+/** Bullet's constraint solvers offered: sequential impulse (projected Gauss-Seidel, a fixed number of
+ *  iterations) or the MLCP formulation solved by Dantzig's pivoting method (a direct solve; Bullet falls
+ *  back to sequential impulse on a step where it fails, counted in mlcp_fallbacks()). */
 enum class SolverKind { kSequentialImpulse, kMlcpDantzig };
 
 /** "sequential_impulse", "mlcp_dantzig". */
@@ -37,7 +39,7 @@ struct PhysicsSettings {
   SolverKind solver{SolverKind::kSequentialImpulse};
   /** Fixed time step (s); one Bullet step per call, no sub-stepping. */
   double time_step_s{1e-3};
-  /** Constraint solver iterations per step (sequential impulse; MLCP's PGS fallback). */
+  /** Constraint solver iterations per step (sequential impulse, and MLCP's fallback to it). */
   int solver_iterations{100};
   Eigen::Vector3d gravity_m_s2{0.0, 0.0, -9.81};
   /** Coulomb friction coefficient of every collider (the pair uses the product of the two, so the
@@ -59,6 +61,29 @@ struct PhysicsSettings {
   /** Warm-start the multibody constraints (joint motors, limits, gears, multibody contacts) with
    *  the last step's impulses (Bullet's SOLVER_USE_ARTICULATED_WARMSTARTING; off by default). */
   bool articulated_warm_start{false};
+  /** Friction in two tangent directions at each contact point (SOLVER_USE_2_FRICTION_DIRECTIONS, the
+   *  multibody world's default: sequential impulse clamps the pair to Coulomb's cone, MLCP each row to
+   *  mu times the normal impulse). Off: one tangent direction, the other frictionless. */
+  bool cone_friction{true};
+  /** Constraint force mixing of every constraint row (Bullet's m_globalCfm, scaled by 1 / time step
+   *  on the MLCP's diagonal). The pads' contacts on the bolt and the joint rows are linearly dependent,
+   *  so the MLCP matrix is singular without it (Dantzig failed on 4784 of 5393 steps at 0); at 1e-6 the
+   *  regularised contacts creep under load (2.6 deg over a 270 deg turn at 85 % of the pads' torque
+   *  capacity), at 1e-8 to 1e-10 they do not (0.06 deg). */
+  double global_cfm{1e-8};
+  /** Passes over the non-contact rows (motors, limits, gears) per solver iteration. */
+  int non_contact_inner_iterations{1};
+  /** Drop every contact point before each step so that each step's contacts are found afresh. Bullet
+   *  keeps up to four points per pair from earlier steps and refreshes their positions but not their
+   *  normals: on the gripped, turning head the kept normals turn away from the pads' (by the angle
+   *  turned since they were found) and push the head around and the pads apart. */
+  bool fresh_contacts{true};
+  /** Couple the fingers' and the thread's joints with Bullet's btMultiBodyGearConstraint instead of our
+   *  one-row coupling (measurements only: Bullet's MLCP solver assembles the gear's row without the cross
+   *  term of its two halves, and fails on every step of a world that has one). */
+  bool bullet_gear_constraint{false};
+  /** Bullet's split impulse flag (on by default; Bullet 3.24 implements it for rigid bodies only). */
+  bool split_impulse{true};
 };
 
 /** The gripper mounted on the flange. */
@@ -76,6 +101,9 @@ struct GripperMount {
   std::optional<double> open_position_m;
 };
 
+/** How the thread's friction torque enters the world. */
+enum class ThreadFriction { kMotor, kExplicit };
+
 /** The bolt in its threaded hole: the part's root is the plate (fixed at X_WH), below it a prismatic
  *  and then a revolute link along the hole's axis. */
 struct BoltMount {
@@ -84,8 +112,23 @@ struct BoltMount {
   Eigen::Isometry3d X_WH{Eigen::Isometry3d::Identity()};
   /** Thread pitch (m per turn); the slide follows the turn by pitch / 2 pi (right-hand thread). */
   double pitch_m{0.001};
-  /** Friction torque of the thread (N m): a zero-velocity motor's torque bound on the turn joint. */
+  /** Friction torque of the thread (N m): the torque the turn needs while the head is off the plate. */
   double friction_torque_nm{0.05};
+  /** Torque the turn needs once the head bears on the plate (N m): the seated bolt turns further in
+   *  (tightening, the slide held at the seat) or back out only above it. */
+  double seating_torque_nm{10.0};
+  /** How the thread's friction is applied: a bounded zero-velocity motor constraint on the turn, or an
+   *  explicit regularised Coulomb torque -T sat(w / w0) added before each step. */
+  ThreadFriction thread_friction{ThreadFriction::kMotor};
+  /** w0 of the explicit torque (rad/s). */
+  double explicit_regularisation_rad_s{0.05};
+  /** Reflected inertia added to the turn joint (kg m^2) and weightless mass added to the slide (kg)
+   *  (armature): conditions the solver, whose iterations move momentum between light and heavy bodies. */
+  double turn_armature_kg_m2{1e-5};
+  double slide_armature_kg{0.0};
+  /** After each step, put the slide back on the helix (mass-weighted projection of position and
+   *  velocity): the helix is a hard coupling whatever the solver's residual. */
+  bool project_helix{true};
   /** A loose bolt: no thread, the bolt a free body (6 degrees of freedom) starting at its q = 0 pose,
    *  the plate a static body it can rest on (tests of dropping and holding it). */
   bool free{false};
@@ -104,6 +147,9 @@ struct WorldSpec {
 enum class BuildStatus { kOk, kInvalidSettings, kMissingInertia, kInvalidPart };
 const char* to_string(BuildStatus status);
 
+/** The gap reported for a finger farther from the bolt than Bullet's contact threshold (m). */
+constexpr double kFarGap_m = 1.0;
+
 /** A robot link in contact with an obstacle during one step. */
 struct RobotSceneContact {
   std::string robot_link;
@@ -118,8 +164,13 @@ struct StepContacts {
   double max_penetration_m{0.0};
   /** Largest normal force of one contact point (applied impulse / time step, N). */
   double max_contact_force_n{0.0};
-  /** Normal force of the pads on the bolt: the sum over both fingers' contacts with it, halved (N). */
+  /** Normal force of each finger's pad on the bolt (N; the first finger, then its mimic). */
+  std::array<double, 2> pad_force_n{0.0, 0.0};
+  /** The pads' mean normal force on the bolt: half the sum over both fingers' contacts with it (N). */
   double grip_force_n{0.0};
+  /** Gap between each finger and the bolt (m): 0 when touching, the nearest point's distance when
+   *  within Bullet's contact threshold (a few tenths of a millimetre), infinity when farther. */
+  std::array<double, 2> pad_gap_m{kFarGap_m, kFarGap_m};
   std::vector<RobotSceneContact> robot_scene;
 };
 
@@ -170,6 +221,8 @@ class PhysicsWorld {
   void CommandGripper(GripperCommand command);
   /** Finger joint position of the first finger (m from fully open). */
   double finger_position_m() const;
+  /** The position the fingers open to (GripperMount::open_position_m, else fully open; m). */
+  double finger_open_position_m() const;
 
   /** The bolt's slide along the hole axis (m, decreasing as it goes in) and turn about it (rad); for a
    *  free bolt the slide is its frame's height above the q = 0 pose along the hole axis, the turn 0. */
@@ -178,6 +231,14 @@ class PhysicsWorld {
   bool bolt_is_free() const;
   /** Adds a torque about the hole axis to the bolt for the next step only (tests, N m). */
   void ApplyBoltTorque(double torque_nm);
+  /** Adds a force along the hole axis (+ out of the hole) to the bolt for the next step only (N). */
+  void ApplyBoltForce(double force_n);
+  /** Puts the threaded bolt at this turn (rad) on its helix (the slide follows; at rest). */
+  void ResetBolt(double turn_rad);
+  /** Slide of the seat: the head's bearing face on the plate (m, the slide's lower limit). */
+  double bolt_seat_slide_m() const;
+  /** True when the threaded bolt's head bears on the plate. */
+  bool bolt_seated() const;
   /** World pose of the bolt link frame (its origin on the head's bearing face, z out of the hole). */
   Eigen::Isometry3d BoltFrame() const;
 
