@@ -1,13 +1,13 @@
 // Unit tests of app/robot_args: the advice added to robot errors names the option the user can set, in
 // the terms of where the robot came from (command line or scenario file).
-#include "app/robot_args.h"
+#include "planner/scenario/robot_args.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 using ::testing::HasSubstr;
@@ -63,4 +63,4 @@ TEST(RobotArgs, AdviceForAnSrsOffsetNamesTheToleranceOption) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario

@@ -1,5 +1,5 @@
 // Unit tests of app/staged_directory: results appear whole or not at all.
-#include "app/staged_directory.h"
+#include "planner/scenario/staged_directory.h"
 
 #include <stdexcept>
 
@@ -7,7 +7,7 @@
 
 #include "tests/test_support.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -102,4 +102,4 @@ TEST(StagedDirectory, ReplaceKeepsTheOldFolderUntilCommit) {
 }
 
 }  // namespace
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario
