@@ -147,9 +147,9 @@ int Benchmark(const std::string& path, bool study, bool variants) {
   planner::RunResults results = scenario::Execute(s);  // path, solvers and the physics check
   const planner::SimulationSpec& sim = *s.spec.simulate;
   const physics::SolverKind shipped = sim.settings.solver;
-  std::printf("scenario %s: %zu path points; world: %s, time step %.4f s, %d iterations, grip %.1f N, "
+  std::printf("scenario %s: %d path points; world: %s, time step %.4f s, %d iterations, grip %.1f N, "
               "thread %.3f N m, seating %.1f N m, friction %.2f per collider\n",
-              path.c_str(), results.path.size(), physics::to_string(shipped), sim.settings.time_step_s,
+              path.c_str(), static_cast<int>(results.path.size()), physics::to_string(shipped), sim.settings.time_step_s,
               sim.settings.solver_iterations, sim.grip_force_n, sim.thread_friction_torque_nm, sim.seating_torque_nm,
               sim.settings.friction);
   PrintHeader();
