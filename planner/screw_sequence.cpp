@@ -182,7 +182,7 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
     }
   }
 
-  world.ResetRobot(q_above, 0.0);
+  world.ResetRobot(q_above, world.finger_open_position_m());
   world.CommandGripper(physics::GripperCommand::kOpen);
   const double slide0 = world.bolt_slide_m();
   const double helix_k = spec.bolt->pitch_m / (2.0 * M_PI);

@@ -51,7 +51,8 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
   const std::string csv = ReadText(a / "simulation_srs.csv");
   EXPECT_EQ(csv.rfind("time_s,phase,stroke,depth_m", 0), 0u);
   const std::string row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 8) << row;
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 9) << row;  // ... finger_m, bolt_state
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "threaded") << row;
   EXPECT_EQ(row.rfind("0.01,approach,0,", 0), 0u) << row;
   // Determinism: the same scenario gives the same bits (single-threaded, fixed step).
   r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + b.string() + "'" + args);

@@ -98,6 +98,7 @@ TEST(ScrewSequence, AStrokeStartsOnlyOnceBothPadsPressWithTheGripForce) {
   input.world.gripper->open_position_m.reset();
   input.world.gripper->finger_speed_m_s = 0.01;
   input.options.close_timeout_s = 6.0;
+  input.options.open_timeout_s = 6.0;
   const ScrewSimulationResult r = SimulateScrewTask(input);
   ASSERT_EQ(r.status, ScrewSimulationStatus::kOk) << r.message;
   ASSERT_EQ(r.stroke_start_s.size(), 2u);
@@ -205,7 +206,17 @@ TEST(ScrewSequence, TheReportedGripNeverExceedsTheMotorBound) {
     ScrewSimulationInput input = Task(0.001);
     input.world.gripper->grip_force_n = grip;
     const ScrewSimulationResult r = SimulateScrewTask(input);
-    ASSERT_EQ(r.status, ScrewSimulationStatus::kOk) << r.message;
+    // At 1 N the pads' capacity, 2 mu F r = 0.008 N m, is below the thread's 0.05 N m: they slip through
+    // stroke 1, and after the reset so weak a grip cannot pull the arm's few micrometres of tracking
+    // error onto the head, so stroke 2 may not start (one pad presses, its mimic stops short). Whatever
+    // the status, the grip reported is the motors'.
+    if (grip >= 40.0) {
+      ASSERT_EQ(r.status, ScrewSimulationStatus::kOk) << r.message;
+    } else {
+      ASSERT_TRUE(r.status == ScrewSimulationStatus::kOk || r.status == ScrewSimulationStatus::kGripNotEstablished)
+          << r.message;
+    }
+    ASSERT_GE(r.stroke_start_s.size(), 1u);
     // A sample is the mean over 10 steps; the fingers' own momentum (a tenth of the motor's impulse
     // per step at touch) bounds what it can add: 1 %.
     EXPECT_LE(r.max_grip_force_n, 1.01 * grip) << "grip " << grip << " N";
