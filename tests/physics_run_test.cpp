@@ -18,6 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using srsplan::testing::ReadText;
 using srsplan::testing::ReplaceOnce;
+using srsplan::testing::RunProgram;
 using srsplan::testing::RunSrsplan;
 using srsplan::testing::ScopedTempDir;
 using srsplan::testing::WriteText;
@@ -96,6 +97,9 @@ TEST(PhysicsRun, BadSimulateInputFailsNamingTheFieldAndLeavesNothingBehind) {
       {"narrow", ReplaceOnce(screw, "  enabled: true\n", "  enabled: true\n  gripper_urdf: narrow.urdf\n"),
        "too narrow for the bolt head"},
       {"grip", ReplaceOnce(screw, "grip_force_n: 40", "grip_force_n: -1"), "simulate.grip_force_n"},
+      // Above the finger joints' effort in the gripper's URDF (235 N): refused at load, with that range.
+      {"grip_effort", ReplaceOnce(screw, "grip_force_n: 40", "grip_force_n: 300"),
+       "simulate.grip_force_n: expected a force in (0, 235] N (the finger joint's effort in gripper_2f85.urdf), got 300"},
       {"unknown", ReplaceOnce(screw, "  enabled: true\n", "  enabled: true\n  gravity: 1\n"), "simulate"},
       {"circle", ReplaceOnce(ReadText(Scenario("circle.yaml")), "name: circle", "name: circle\nsimulate: {enabled: true}"),
        "screw tasks only"},
@@ -110,6 +114,24 @@ TEST(PhysicsRun, BadSimulateInputFailsNamingTheFieldAndLeavesNothingBehind) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST(PhysicsRun, ThePhysicsBenchmarkReadsTheScenariosSimulateSection) {
+  // The benchmark plays the file's own physics settings: a bad simulate: value there is refused by it
+  // as by `srsplan run`, naming the file and the field, before anything is simulated.
+  ScopedTempDir tmp("physics_benchmark_simulate");
+  const std::string robot = "../meshes/iiwa14/urdf/iiwa14.urdf";
+  const std::string abs_robot = SRSPLAN_SOURCE_DIR "/meshes/iiwa14/urdf/iiwa14.urdf";
+  const std::string screw = ReplaceOnce(ReadText(Scenario("screw_sim.yaml")), robot, abs_robot);
+  WriteText(tmp / "grip.yaml", ReplaceOnce(screw, "grip_force_n: 40", "grip_force_n: 300"));
+  WriteText(tmp / "step.yaml", ReplaceOnce(screw, "time_step_s: 0.001", "time_step_s: 0.01"));
+  const auto grip = RunProgram(tmp.path(), SRSPLAN_PHYSICS_BENCHMARK, "'" + (tmp / "grip.yaml").string() + "'");
+  EXPECT_EQ(grip.exit_code, 1);
+  EXPECT_NE(grip.err.find("grip.yaml: simulate.grip_force_n: expected a force in (0, 235] N"), std::string::npos)
+      << grip.err;
+  const auto step = RunProgram(tmp.path(), SRSPLAN_PHYSICS_BENCHMARK, "'" + (tmp / "step.yaml").string() + "'");
+  EXPECT_EQ(step.exit_code, 1);
+  EXPECT_NE(step.err.find("step.yaml: simulate.time_step_s"), std::string::npos) << step.err;
 }
 
 }  // namespace
