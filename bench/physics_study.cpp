@@ -266,23 +266,26 @@ std::vector<StudyConfig> StudyConfigs() {
     s.solver_iterations = 20;
     add("SI + turn armature 1e-5, 20 iterations", s, b);
   }
-  PhysicsSettings mlcp;  // the shipped settings
+  PhysicsSettings shipped;  // the shipped settings (sequential impulse, fresh contacts, CFM 1e-8)
   {
-    PhysicsSettings s = mlcp;
+    PhysicsSettings s = shipped;
     s.bullet_gear_constraint = true;
-    add("MLCP, Bullet's gear constraint", s, thread);
-    s = mlcp;
+    add("shipped, Bullet's gear constraint", s, thread);
+    s = shipped;
     s.global_cfm = 0.0;
-    add("MLCP, CFM 0", s, thread);
+    add("shipped, CFM 0", s, thread);
     s.global_cfm = 1e-6;
-    add("MLCP, CFM 1e-6", s, thread);
-    add("MLCP, CFM 1e-8 (shipped)", mlcp, thread);
-    s = mlcp;
+    add("shipped, CFM 1e-6", s, thread);
+    add("shipped (CFM 1e-8)", shipped, thread);
+    s = shipped;
     s.fresh_contacts = false;
-    add("MLCP shipped, kept contacts", s, thread);
+    add("shipped, kept contacts", s, thread);
     BoltMount b = thread;
     b.project_helix = false;
-    add("MLCP shipped, no helix projection", mlcp, b);
+    add("shipped, no helix projection", shipped, b);
+    s = shipped;
+    s.solver = SolverKind::kMlcpDantzig;
+    add("shipped, MLCP (Dantzig)", s, thread);
   }
   return out;
 }

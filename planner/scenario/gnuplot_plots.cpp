@@ -152,15 +152,26 @@ std::string PlotScript(const PlotSpec& spec) {
   }
 
   if (spec.simulation) {
-    // The physics run: bolt depth (solid) against the commanded depth (dashed), and slip per stroke.
+    // The physics run on one time axis (the same range and margins in both panels): bolt depth (solid)
+    // against the commanded depth (dashed), and slip per stroke. A sample whose bolt is in a state the
+    // thread forbids (off its helix, past the seat) has no depth: it is marked on the axis, not drawn.
     std::ostringstream body;
-    body << Prelude() << "set multiplot layout 2,1 title " << Quoted(spec.title + ": bolt depth and slip (Bullet)")
+    body << Prelude() << "t_end = 0\n";
+    for (std::size_t i = 0; i < spec.labels.size(); ++i) {
+      body << "stats " << Quoted("simulation_" + spec.labels[i] + ".csv")
+           << " skip 1 using 1 nooutput\nt_end = (STATS_max > t_end) ? STATS_max : t_end\n";
+    }
+    body << "set xrange [0:t_end]\nset lmargin at screen 0.08\nset rmargin at screen 0.78\n"
+         << "possible(s) = (s eq 'threaded' || s eq 'seated')\n"
+         << "set multiplot layout 2,1 title " << Quoted(spec.title + ": bolt depth and slip (Bullet)")
          << " noenhanced\nset xlabel 'time (s)'\nset ylabel 'depth (mm)'\nplot ";
     for (std::size_t i = 0; i < spec.labels.size(); ++i) {
       const std::string csv = Quoted("simulation_" + spec.labels[i] + ".csv");
-      body << (i ? ", \\\n     " : "") << csv << " skip 1 using 1:($4*1e3) with lines lw 1.5 lc " << i + 1 << " title "
-           << Quoted(spec.labels[i]) << ", \\\n     " << csv << " skip 1 using 1:($5*1e3) with lines dt 2 lc " << i + 1
-           << " title " << Quoted(spec.labels[i] + " commanded");
+      body << (i ? ", \\\n     " : "") << csv << " skip 1 using 1:(possible(strcol(10)) ? $4*1e3 : NaN) with lines lw 1.5 lc "
+           << i + 1 << " title " << Quoted(spec.labels[i]) << ", \\\n     " << csv
+           << " skip 1 using 1:($5*1e3) with lines dt 2 lc " << i + 1 << " title " << Quoted(spec.labels[i] + " commanded")
+           << ", \\\n     " << csv << " skip 1 using 1:(possible(strcol(10)) ? NaN : 0) with points pt 2 ps 1.2 lc " << i + 1
+           << " title " << Quoted(spec.labels[i] + ": impossible state (off helix or past seat)");
     }
     body << "\nset ylabel 'slip in the stroke (deg)'\nplot ";
     for (std::size_t i = 0; i < spec.labels.size(); ++i) {
