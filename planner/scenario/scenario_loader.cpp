@@ -189,6 +189,22 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
     planner::SimulationSpec sim = b->simulate.spec;
     if (sim.gripper_urdf.empty()) sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
     if (sim.bolt_urdf.empty()) sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
+    // grip_force_n's range is the gripper's: up to its finger joint's effort.
+    double effort = 0.0;
+    try {
+      for (const auto& link : physics::LoadPartModel(sim.gripper_urdf).links) {
+        if (link.joint == physics::PartJointKind::kPrismatic) {
+          effort = link.effort;
+          break;
+        }
+      }
+    } catch (const ModelError& e) {
+      doc.Fail("simulate.gripper_urdf", e.what());
+    }
+    if (!(sim.grip_force_n <= effort)) {
+      doc.Fail("simulate.grip_force_n", "expected a force in (0, " + Num(effort) + "] N (the finger joint's effort in " +
+                                            fs::path(sim.gripper_urdf).filename().string() + "), got " + Num(sim.grip_force_n));
+    }
     s.spec.simulate = sim;
   }
   // The checks of the run as a whole (planner::Validate), in the file's terms.
