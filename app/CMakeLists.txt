@@ -22,20 +22,27 @@ add_custom_command(
   DEPENDS ${SRSPLAN_REPORT_ASSET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/report/embed_assets.cmake
   COMMENT "Embedding three.js and the report viewer"
   VERBATIM)
+# The offline report (report.html): its own library, so the Python module writes the same folder as
+# `srsplan run` without linking the program's glue.
+add_library(srsplan_report STATIC base64.cpp report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
+target_compile_features(srsplan_report PUBLIC cxx_std_17)
+target_include_directories(srsplan_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(srsplan_report PUBLIC srsplan::scenario srsplan::ik srsplan::scene srsplan::planner
+                                            nlohmann_json::nlohmann_json)
+set_target_properties(srsplan_report PROPERTIES POSITION_INDEPENDENT_CODE ON)
+srsplan_warnings(srsplan_report)
+
 add_library(srsplan_app_core STATIC
   bench_ik_command.cpp
   bench_clearance_command.cpp
   run_command.cpp
   model_command.cpp
-  base64.cpp
-  report.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
   bench_plan_command.cpp
 )
 target_compile_features(srsplan_app_core PUBLIC cxx_std_17)
 target_include_directories(srsplan_app_core PUBLIC ${PROJECT_SOURCE_DIR})
 # plan_bench (OMPL) first: OMPL is linked before orocos-kdl.
-target_link_libraries(srsplan_app_core PUBLIC srsplan::plan_bench srsplan::scenario srsplan::ik srsplan::scene srsplan::planner
+target_link_libraries(srsplan_app_core PUBLIC srsplan_report srsplan::plan_bench srsplan::scenario srsplan::ik srsplan::scene srsplan::planner
                                               srsplan::bench nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(srsplan_app_core PUBLIC SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 srsplan_warnings(srsplan_app_core)

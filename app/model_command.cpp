@@ -93,7 +93,7 @@ int RunModel(const ModelArgs& args) {
   if (broken == 0) {
     try {
       RobotGeometryOptions geometry_options;
-      geometry_options.srs_tolerance_m = tol_m;
+      geometry_options.srs_tolerance_m = 1e-3 * args.robot.srs_tolerance_mm;  // elbow links at the run's tolerance
       geometry = RobotGeometry::FromModel(model, geometry_options);
     } catch (const ModelError& e) {
       geometry_error = e.what();

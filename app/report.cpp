@@ -13,6 +13,7 @@
 
 #include "planner/scenario/atomic_file.h"
 #include "app/base64.h"
+#include "planner/run_results.h"
 #include "planner/scenario/robot_args.h"
 #include "ik/ik_solver.h"
 #include "ik/kinematics.h"
@@ -751,6 +752,15 @@ ReportSummary BuildAndWriteReport(const fs::path& results_dir) {
 }
 
 }  // namespace
+
+void WriteRunReport(const fs::path& dir, const planner::RunResults& results) {
+  if (planner::NoPlanSolved(results)) return;  // nothing to replay
+  try {
+    WriteReport(dir);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("no report.html: ") + e.what());
+  }
+}
 
 int RunReport(const std::string& results_dir) {
   for (const fs::path& dir : ReportRunFolders(results_dir)) {

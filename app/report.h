@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+namespace srsplan::planner {
+struct RunResults;
+}  // namespace srsplan::planner
+
 namespace srsplan::app {
 
 /** Raised when a results folder cannot be turned into a report: the message names the folder or
@@ -44,6 +48,11 @@ ReportSummary WriteReport(const std::filesystem::path& results_dir);
 /** The run folders of a results folder: itself when it holds metrics.json, else the runs of its
  *  sweep.json. Throws ReportError when it is neither. */
 std::vector<std::filesystem::path> ReportRunFolders(const std::filesystem::path& results_dir);
+
+/** The report step of a run (scenario::RunRequest::finish_folder): writes report.html in run folder `dir`
+ *  unless the run has nothing to replay (a plan that found no path). Throws std::runtime_error
+ *  ("no report.html: ...") when the report cannot be made. */
+void WriteRunReport(const std::filesystem::path& dir, const planner::RunResults& results);
 
 /** `srsplan report RESULTS_DIR`: writes report.html in every run folder and prints where. Returns
  *  the exit code; throws ReportError / ModelError on bad input. */

@@ -160,14 +160,7 @@ int RunScenario(const RunArgs& args) {
   ScenarioPlan loaded = LoadScenarioPlan(args.scenario, ToLoadOptions(request));
   request.out = args.out.empty() ? (fs::path("results") / loaded.name).string() : args.out;
   // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
-  request.finish_folder = [](const fs::path& dir, const planner::RunResults& results) {
-    if (planner::NoPlanSolved(results)) return;  // nothing to replay
-    try {
-      WriteReport(dir);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(std::string("no report.html: ") + e.what());
-    }
-  };
+  request.finish_folder = WriteRunReport;
   const RunOutput run = RunPlan(std::move(loaded), request);
   const ScenarioPlan& plan = run.plan;
   const std::vector<planner::RunResults>& results = run.results;

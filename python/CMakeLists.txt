@@ -43,9 +43,9 @@ set_target_properties(srsplan_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${SRSPLAN_PYTHON_PACKAGE_DIR})
 target_include_directories(srsplan_python PRIVATE ${PROJECT_SOURCE_DIR})
-# The libraries, never app/ (the program's glue): the scenario library reads files and runs them, bench
-# the clearance experiment's parts.
-target_link_libraries(srsplan_python PRIVATE srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
+# The libraries, never the program's glue (srsplan_app_core): the scenario library reads files and runs
+# them, the report library writes report.html, bench the clearance experiment's parts.
+target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
                                              srsplan::planner Threads::Threads)
 srsplan_warnings(srsplan_python)
 

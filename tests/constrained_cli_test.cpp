@@ -167,7 +167,7 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
     ASSERT_TRUE(metrics["solvers"]["srs_chart"]["solved"].get<bool>()) << metrics.dump(2);
     EXPECT_LE(metrics["solvers"]["srs_chart"]["max_violation"].get<double>(), 1e-9);
-    const auto path = Trajectory(dir / "out/trajectory_srs_chart.csv");
+    const auto path = testing::TrajectoryJoints(dir / "out/trajectory_srs_chart.csv", 7);
     ASSERT_GE(path.size(), 2u);
     // The scene's own collision world, from the scenario file, and its motion check at the motion step.
     const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(c.scenario));

@@ -3,6 +3,7 @@
 // (bench/clearance_experiment.h).
 #include <pybind11/stl.h>
 
+#include "app/report.h"
 #include "bench/clearance_experiment.h"
 #include "planner/scenario/scenario_run.h"
 #include "python/src/bindings.h"
@@ -12,7 +13,7 @@ namespace srsplan::python {
 namespace {
 
 py::dict RunScenarioPy(const std::string& path, const std::string& out, bool force, const std::vector<std::string>& solvers,
-                       const std::vector<std::string>& overrides, bool simulate, bool progress) {
+                       const std::vector<std::string>& overrides, bool simulate, bool progress, bool report) {
   scenario::RunRequest request;
   request.scenario = path;
   request.out = out;
@@ -22,6 +23,7 @@ py::dict RunScenarioPy(const std::string& path, const std::string& out, bool for
   request.set = overrides;
   request.simulate = simulate;
   request.progress = progress;
+  if (report) request.finish_folder = app::WriteRunReport;  // report.html, as `srsplan run` writes it
   scenario::RunOutput output;
   {
     py::gil_scoped_release release;
@@ -61,7 +63,7 @@ nlohmann::json ToJson(const py::handle& value) {
 
 void BindRun(py::module_& m) {
   m.def("run_scenario", &RunScenarioPy, py::arg("path"), py::arg("out"), py::arg("force"), py::arg("solvers"),
-        py::arg("overrides"), py::arg("simulate"), py::arg("progress"),
+        py::arg("overrides"), py::arg("simulate"), py::arg("progress"), py::arg("report"),
         "srsplan.run's C++ half: {'results': metrics.json as Python objects, 'folder': the results folder or None, "
         "'warnings': [...]}.");
   m.def("bench_clearance_part", &BenchClearancePartPy, py::arg("scenario"), py::arg("scenes"), py::arg("first_scene"),

@@ -101,13 +101,14 @@ def _labels(solvers):
     return labels
 
 
-def run(scenario_path, out=None, solvers=None, overrides=None, simulate=False, force=False, quiet=False):
+def run(scenario_path, out=None, solvers=None, overrides=None, simulate=False, force=False, quiet=False,
+        report=True):
     """Runs a scenario file as ``srsplan run`` does and returns its results: the metrics.json object as
     Python values (for a sweep file, its sweep.json object; for a plan scenario, its metrics.json).
 
-    ``out``: also write the results folder there (trajectories, metrics.json, plots; report.html is the
-    program's: ``srsplan report OUT`` adds it), staged and renamed into place; an existing folder is
-    refused unless ``force``. ``solvers``: labels to run
+    ``out``: also write the results folder there (trajectories, metrics.json, plots and, unless
+    ``report=False``, report.html: the same folder as ``srsplan run``), staged and renamed into place; an
+    existing folder is refused unless ``force``. ``solvers``: labels to run
     (default: the file's). ``overrides``: ``{"task.cycles": 1}`` or ``["task.cycles=1"]`` (``--set``).
     ``simulate``: ``--simulate``. Progress goes to a terminal's stderr unless ``quiet``.
 
@@ -116,7 +117,8 @@ def run(scenario_path, out=None, solvers=None, overrides=None, simulate=False, f
     """
     progress = not quiet and _sys.stderr.isatty()
     output = _core.run_scenario(_os.fspath(scenario_path), "" if out is None else _os.fspath(out), bool(force),
-                                _labels(solvers), overrides_list(overrides), bool(simulate), progress)
+                                _labels(solvers), overrides_list(overrides), bool(simulate), progress,
+                                bool(report))
     for w in output["warnings"]:
         print(f"srsplan: warning: {w}", file=_sys.stderr)
     return output["results"]

@@ -21,7 +21,8 @@ def run_cell(scenario, folder, overrides, solver):
     if finished(folder):
         return 0.0
     try:
-        srsplan.run(scenario, out=folder, solvers=None if solver is None else [solver], overrides=overrides, quiet=True)
+        srsplan.run(scenario, out=folder, solvers=None if solver is None else [solver], overrides=overrides, quiet=True,
+                    report=False)
     except RuntimeError:
         if finished(folder):  # another attempt of the same cell won the rename
             return time.perf_counter() - start

@@ -44,7 +44,10 @@ def test_the_folder_is_written_when_out_is_given(tmp_path):
     got = srsplan.run(str(CIRCLE), out=out, overrides=SHORT_SET, solvers="srs")
     assert json.loads((out / "metrics.json").read_text()) == got
     assert (out / "trajectory_srs.csv").is_file()
-    assert not (out / "report.html").exists()  # the program's report (srsplan report) is not the library's
+    assert "THREE" in (out / "report.html").read_text()  # the same folder as `srsplan run`: the report too
+    bare = tmp_path / "bare"
+    srsplan.run(str(CIRCLE), out=bare, overrides=SHORT_SET, solvers="srs", report=False)
+    assert (bare / "metrics.json").is_file() and not (bare / "report.html").exists()
     with pytest.raises(RuntimeError, match=r"already exists \(pass force=True to replace it\)"):
         srsplan.run(CIRCLE, out=out, overrides=SHORT, solvers="srs")
     again = srsplan.run(CIRCLE, out=out, overrides=SHORT, solvers="srs", force=True)
