@@ -19,6 +19,7 @@ if(SRSPLAN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SRSPLAN_FUZZ needs clang (libFuzzer): install the Debian packages 'clang-14' and "
                       "'libclang-rt-14-dev' and configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
+option(SRSPLAN_BUILD_PYTHON "Build the Python module (python/: pybind11, Debian's /usr/bin/python3)" ON)
 
 # Every dependency comes from Debian's archive; a missing one names its package.
 macro(srsplan_require pkg debian)
@@ -70,4 +71,9 @@ if(SRSPLAN_BUILD_TESTS)
   enable_testing()
   srsplan_require(GTest libgtest-dev)
   add_subdirectory(tests)
+endif()
+
+# After the tests: the module's pytest suite is registered with CTest too.
+if(SRSPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,6 +1,7 @@
 #include "app/bench_clearance_command.h"
 
 #include <cstdio>
+#include <fstream>
 #include <random>
 #include <stdexcept>
 
@@ -9,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/interrupt.h"
-#include "bench/clearance_benchmark.h"
+#include "bench/clearance_experiment.h"
 #include "planner/random_scene.h"
 #include "planner/scenario/atomic_file.h"
 #include "planner/scenario/machine_info.h"
@@ -20,60 +21,50 @@ namespace srsplan::app {
 
 using namespace srsplan::scenario;  // the scenario library: loading, results files
 
+namespace {
+
+int MergeParts(const BenchClearanceArgs& args) {
+  std::vector<nlohmann::json> parts;
+  for (const auto& file : args.merge) {
+    std::ifstream in(file);
+    if (!in) throw std::invalid_argument("--merge: cannot read '" + file + "'");
+    try {
+      parts.push_back(nlohmann::json::parse(in));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("--merge: " + file + ": not JSON (" + e.what() + ")");
+    }
+  }
+  const nlohmann::json j = bench::MergeClearanceParts(parts);
+  std::fputs(bench::ClearanceTable(j).c_str(), stdout);
+  if (!args.json_path.empty()) WriteFileAtomically(args.json_path, j.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace
+
 int RunBenchClearance(const BenchClearanceArgs& args) {
-  if (auto bad = bench::kRandomScenesRange.Check(args.scenes, std::to_string(args.scenes))) {
-    throw std::invalid_argument("--random-obstacles: " + *bad);
-  }
-  if (auto bad = bench::kObstaclesPerSceneRange.Check(args.obstacles_per_scene, std::to_string(args.obstacles_per_scene))) {
-    throw std::invalid_argument("--obstacles-per-scene: " + *bad);
-  }
-  LoadOptions load;
-  load.set = args.set;
-  load.solvers = SplitSolverLabels(args.solvers);
-  ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  if (plan.sweep) throw std::invalid_argument(args.scenario + ": bench clearance takes one scenario, not a sweep");
-  const Scenario& s = plan.runs.front();
-  if (s.spec.plan) throw ScenarioError(s.file + ": task.kind: bench clearance runs path tasks, not a plan");
+  if (!args.merge.empty()) return MergeParts(args);
+  if (args.scenario.empty()) throw std::invalid_argument("bench clearance: expected a scenario file (or --merge PART.json ...)");
+  bench::ClearanceExperimentRequest request;
+  request.scenario = args.scenario;
+  request.set = args.set;
+  request.solvers = SplitSolverLabels(args.solvers);
+  request.options.scenes = args.scenes;
+  request.options.obstacles_per_scene = args.obstacles_per_scene;
+  request.options.seed = args.seed;
+  request.options.first_scene = args.first_scene;
+  request.cancel = InterruptFlag();
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
-  bench::ClearanceBenchmarkOptions options;
-  options.scenes = args.scenes;
-  options.obstacles_per_scene = args.obstacles_per_scene;
-  options.seed = args.seed;
-  bench::ClearanceBenchmarkResult result;
-  try {
-    planner::RunSpec cancellable = s.spec;
-    cancellable.cancel = InterruptFlag();
-    result = bench::RunClearanceBenchmark(cancellable, options, [progress](int k, int n) {
-      if (progress) std::fprintf(stderr, "\r  scene %d / %d", k, n);
-    });
-  } catch (const planner::RunSpecError& e) {
-    throw ScenarioError(s.file + ": " + e.field() + ": " + e.what());
-  }
+  bench::ClearanceExperiment e = bench::RunClearanceExperiment(request, [progress](int k, int n) {
+    if (progress) std::fprintf(stderr, "\r  scene %d / %d", k, n);
+  });
   if (progress) std::fprintf(stderr, "\r\033[K");
-  if (result.cancelled) throw Interrupted{};  // partial figures are not reported
-  const int short_placements = result.short_placements;
-  const planner::RunSpec& spec = s.spec;
+  if (e.result.cancelled) throw Interrupted{};  // partial figures are not reported
+  std::fputs(bench::ClearanceTable(e.json).c_str(), stdout);
 
-  std::printf("scenario %s (%s): %d random scenes of %d obstacle(s) around the task, seed %llu\n", s.name.c_str(),
-              s.file.c_str(), args.scenes, args.obstacles_per_scene, args.seed);
-  if (short_placements > 0) {
-    std::printf("  (%d of %d random obstacles found no place clear of the task and were left out)\n", short_placements,
-                args.scenes * args.obstacles_per_scene);
-  }
-  std::printf("  %-16s %20s %20s %26s\n", "solver", "collision_free_share", "mean_min_clear_mm", "mean_min_elbow_clear_mm");
-  nlohmann::json solvers = nlohmann::json::array();
-  for (const auto& t : result.solvers) {
-    const double share = static_cast<double>(t.free) / args.scenes;
-    const double mean_min = t.sum_min_clearance_m / args.scenes, mean_elbow = t.sum_min_elbow_clearance_m / args.scenes;
-    std::printf("  %-16s %19.1f%% %20.1f %26.1f\n", t.label.c_str(), 100 * share, 1e3 * mean_min, 1e3 * mean_elbow);
-    solvers.push_back({{"name", t.label},
-                       {"collision_free_share", share},
-                       {"mean_min_clearance_m", mean_min},
-                       {"mean_min_elbow_clearance_m", mean_elbow}});
-  }
-
-  nlohmann::json speed;
   if (args.query_speed) {
+    const planner::RunSpec& spec = e.plan.runs.front().spec;
+    const bench::ClearanceBenchmarkResult& result = e.result;
     // The queries of one configuration against a 10-obstacle random scene, over every path's configurations.
     std::mt19937_64 speed_rng(args.seed ^ 0x5EEDULL);
     const std::vector<Obstacle> ten =
@@ -86,24 +77,14 @@ int RunBenchClearance(const BenchClearanceArgs& args) {
     const QueryTimings t = TimeQueries(*spec.model, *result.geometry, ten, configurations);
     std::printf("query speed, %zu configurations against %zu obstacles (%s):\n", configurations.size(), ten.size(),
                 load_average.c_str());
+    nlohmann::json speed;
     for (const auto& row : t.rows) {
       std::printf("  %-44s median %9.2f us   p99 %9.2f us\n", row.name.c_str(), row.median_us, row.p99_us);
       speed[row.name] = {{"median_us", row.median_us}, {"p99_us", row.p99_us}};
     }
+    e.json["query_speed"] = speed;
   }
-
-  if (!args.json_path.empty()) {
-    nlohmann::json j;
-    j["scenario"] = s.name;
-    j["file"] = s.file;
-    j["scenes"] = args.scenes;
-    j["obstacles_per_scene"] = args.obstacles_per_scene;
-    j["seed"] = args.seed;
-    j["machine"] = MachineDescription();
-    j["solvers"] = solvers;
-    if (args.query_speed) j["query_speed"] = speed;
-    WriteFileAtomically(args.json_path, j.dump(2) + "\n");
-  }
+  if (!args.json_path.empty()) WriteFileAtomically(args.json_path, e.json.dump(2) + "\n");
   return 0;
 }
 

@@ -12,6 +12,11 @@ struct BenchClearanceArgs {
   int scenes{100};
   int obstacles_per_scene{1};
   unsigned long long seed{1};
+  /** The first scene of the seed's sequence this run measures (scenes first_scene .. first_scene + scenes
+   *  - 1): a part of a larger experiment (bench/clearance_experiment.h). */
+  int first_scene{0};
+  /** Part files (--json of runs with --first-scene) to merge instead of running. */
+  std::vector<std::string> merge;
   std::string solvers;
   std::vector<std::string> set;
   std::string json_path;
@@ -27,8 +32,8 @@ struct BenchClearanceArgs {
  * every solver; `q0: auto` searches again in each), and for each solver the share of scenes its path
  * crosses without collision (points and the motion between them),
  * its mean minimum clearance and mean minimum elbow clearance. Prints a table; `--json FILE` writes
- * `{scenario, scenes, seed, solvers: [{name, collision_free_share, mean_min_clearance_m,
- * mean_min_elbow_clearance_m}]}`. Returns the exit code.
+ * bench::ClearanceExperiment's object (with `query_speed`); `--merge PART.json ...` prints and writes the
+ * object of parts merged (bench::MergeClearanceParts) instead of running. Returns the exit code.
  */
 int RunBenchClearance(const BenchClearanceArgs& args);
 

@@ -18,13 +18,21 @@ struct BenchPlanArgs {
   /** `FIELD=VALUE` overrides of the scenario, as `srsplan run --set`. */
   std::vector<std::string> set;
   std::string json_path;
+  /** Optimal planner budgets "0.5,1,2" (s; each its own cell, for path length against time). */
+  std::string optimal_times;
+  /** Results folder: table.txt, table.csv, plan_runs.csv, bench_plan.json, ompl_benchmark.log, box plots. */
+  std::string out;
+  bool force{false};
+  /** The cells in OMPL's benchmark log format (for Planner Arena). */
+  std::string ompl_log;
   bool quiet{false};
 };
 
 /** `srsplan bench plan`: the plan scenario's validated request (every task key) planned N seeded times
- *  per planner x projection cell; prints the table (success, median / p90 / mean time, path length,
- *  max |F|, projection call time) and the srs speed-up, and with --json writes {scenario, runs,
- *  time_limit_s, cells, projection_call_us}. Returns the exit code. */
+ *  per planner x space cell (an optimal planner once per --optimal-times budget); prints the table
+ *  (bench::PrintPlanTable) and srs_chart's comparison; --json writes bench::PlanBenchmarkJson,
+ *  --ompl-log OMPL's benchmark log, --out a results folder with the tables, the runs, the log and box
+ *  plots (gnuplot). The outputs are checked before the first run. Returns the exit code. */
 int RunBenchPlan(const BenchPlanArgs& args);
 
 }  // namespace srsplan::app

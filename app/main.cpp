@@ -84,18 +84,29 @@ int main(int argc, char** argv) {
   bench_ik_cmd->add_option("--json", bench_ik.json_path, "Also write the figures as JSON to this file");
   bench_ik_cmd->add_option("--max-iterations", bench_ik.max_iterations, "Iteration cap (default: per solver)");
   bench_ik_cmd->add_option("--timeout-ms", bench_ik.timeout_ms, "Time budget per solve (default: per solver)");
+  bench_ik_cmd->add_option("--srs-refine", bench_ik.srs_refine,
+                           "SRS solvers refine on the URDF's kinematics: auto (on for an arm SRS only within "
+                           "--srs-tolerance-mm), on or off")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
   bench_ik_cmd->add_flag("--quiet", bench_ik.quiet, "No progress display");
 
   srsplan::app::BenchClearanceArgs bench_clearance;
   CLI::App* bench_clearance_cmd =
       bench->add_subcommand("clearance", "Each solver's path in random obstacle scenes around a scenario's task");
-  bench_clearance_cmd->add_option("scenario", bench_clearance.scenario, "Scenario file (YAML)")->required();
+  bench_clearance_cmd->add_option("scenario", bench_clearance.scenario, "Scenario file (YAML; not with --merge)");
   bench_clearance_cmd->add_option("--random-obstacles", bench_clearance.scenes, "Random scenes (placements)")
       ->capture_default_str();
   bench_clearance_cmd->add_option("--obstacles-per-scene", bench_clearance.obstacles_per_scene,
                                   "Random obstacles in each scene")
       ->capture_default_str();
   bench_clearance_cmd->add_option("--seed", bench_clearance.seed, "Seed of the placements")->capture_default_str();
+  bench_clearance_cmd->add_option("--first-scene", bench_clearance.first_scene,
+                                  "Measure scenes FIRST.. of the seed's sequence: a part of a larger run (see --merge)")
+      ->capture_default_str();
+  bench_clearance_cmd->add_option("--merge", bench_clearance.merge,
+                                  "Merge the --json files of parts (--first-scene runs) into the whole run's table")
+      ->allow_extra_args(false);
   bench_clearance_cmd->add_option("--solvers", bench_clearance.solvers, "Comma-separated solver labels (default: the file's)");
   bench_clearance_cmd->add_option("--set", bench_clearance.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
       ->allow_extra_args(false);
@@ -106,19 +117,26 @@ int main(int argc, char** argv) {
 
   srsplan::app::BenchPlanArgs bench_plan;
   CLI::App* bench_plan_cmd = bench->add_subcommand(
-      "plan", "A plan scenario's request, N seeded runs per planner x projection (success, times, |F|)");
+      "plan", "A plan scenario's request, N seeded runs per planner x space (success, times, length, |F|)");
   bench_plan_cmd->add_option("scenario", bench_plan.scenario, "Scenario file with task kind plan")->required();
   bench_plan_cmd->add_option("--runs", bench_plan.runs, "Seeded runs per cell")->capture_default_str();
   bench_plan_cmd->add_option("--rrtconnect-runs", bench_plan.rrtconnect_runs, "RRTConnect's runs (default: --runs)");
   bench_plan_cmd->add_option("--projections", bench_plan.projections,
                              "Comma-separated projections, or all (default: the file's task.projections)");
   bench_plan_cmd->add_option("--planners", bench_plan.planners,
-                             "Comma-separated OMPL planners, or all (default: the file's task.planner)");
+                             "Comma-separated OMPL planners, or all (the feasibility planners and AITstar; default: the file's task.planner)");
   bench_plan_cmd->add_option("--time-limit", bench_plan.time_limit_s,
                              "Time limit per run in s (default: the file's task.time_limit_s)");
   bench_plan_cmd->add_option("--set", bench_plan.set, "Override a scenario field, FIELD=VALUE in YAML; repeatable")
       ->allow_extra_args(false);
   bench_plan_cmd->add_option("--json", bench_plan.json_path, "Also write the figures as JSON to this file");
+  bench_plan_cmd->add_option("--optimal-times", bench_plan.optimal_times,
+                             "Comma-separated budgets (s) of the optimal planner, one cell each (default: --time-limit)");
+  bench_plan_cmd->add_option("--out", bench_plan.out,
+                             "Results folder: tables (text, CSV), every run, JSON, OMPL log, box plots");
+  bench_plan_cmd->add_flag("--force", bench_plan.force, "Replace an existing results folder");
+  bench_plan_cmd->add_option("--ompl-log", bench_plan.ompl_log,
+                             "Also write the runs in OMPL's benchmark log format (ompl_benchmark_statistics.py, Planner Arena)");
   bench_plan_cmd->add_flag("--quiet", bench_plan.quiet, "No progress display");
 
   srsplan::app::RunArgs run;

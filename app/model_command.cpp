@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/scenario/atomic_file.h"
+#include "planner/scenario/srs_report.h"
 #include "ik/package_path.h"
 #include "ik/srs_structure.h"
 #include "scene/mesh_loader.h"
@@ -58,19 +59,10 @@ int RunModel(const ModelArgs& args) {
 
   // The SRS check at the user's tolerance; when it fails on offsets, the offsets measured with the check
   // relaxed to 50 mm say by how much.
-  const double tol_m = 1e-3 * args.robot.srs_tolerance_mm;
-  std::optional<SrsStructure> srs, measured;
-  std::string srs_error;
-  try {
-    srs = ExtractSrsStructure(model, tol_m);
-    measured = srs;
-  } catch (const ModelError& e) {
-    srs_error = e.what() + RobotAdvice(e.kind(), RobotArgsContext::kCommandLine);
-    try {
-      measured = ExtractSrsStructure(model, 0.05);
-    } catch (const ModelError&) {
-    }
-  }
+  const SrsReport report = CheckSrs(model, args.robot.srs_tolerance_mm, RobotArgsContext::kCommandLine);
+  const std::optional<SrsStructure>& srs = report.srs;
+  const std::optional<SrsStructure>& measured = report.measured;
+  const std::string& srs_error = report.error;
 
   std::vector<MeshReport> meshes;
   int broken = 0;
@@ -103,7 +95,9 @@ int RunModel(const ModelArgs& args) {
   std::string geometry_error;
   if (broken == 0) {
     try {
-      geometry = RobotGeometry::FromModel(model);
+      RobotGeometryOptions geometry_options;
+      geometry_options.srs_tolerance_m = 1e-3 * args.robot.srs_tolerance_mm;  // elbow links at the run's tolerance
+      geometry = RobotGeometry::FromModel(model, geometry_options);
     } catch (const ModelError& e) {
       geometry_error = e.what();
     }
@@ -125,23 +119,7 @@ int RunModel(const ModelArgs& args) {
                              {"velocity", joint.velocity_rad_s},
                              {"effort", joint.effort_nm}});
     }
-    nlohmann::json s;
-    s["is_srs"] = srs.has_value();
-    s["tolerance_mm"] = args.robot.srs_tolerance_mm;
-    s["error"] = srs ? nlohmann::json(nullptr) : nlohmann::json(srs_error);
-    if (measured) {
-      s["lengths_m"] = {measured->l1, measured->l2, measured->l3, measured->l4};
-      s["sign"] = std::vector<double>(measured->sign.begin(), measured->sign.end());
-      s["offsets_mm"] = {{"shoulder", 1e3 * measured->shoulder_offset_m},
-                         {"elbow", 1e3 * measured->elbow_offset_m},
-                         {"wrist", 1e3 * measured->wrist_offset_m},
-                         {"straight", 1e3 * measured->straight_offset_m},
-                         {"max", 1e3 * measured->max_offset_m}};
-      const Eigen::Quaterniond q(measured->X_BC.linear());
-      s["paper_frame"] = {{"position_m", ToVector(measured->X_BC.translation())},
-                          {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
-    }
-    j["srs"] = s;
+    j["srs"] = SrsReportJson(report);
     j["capsules"] = nlohmann::json::array();
     if (geometry) {
       for (const auto& l : geometry->links()) {

@@ -12,15 +12,14 @@
 
 #include "app/interrupt.h"
 #include "app/report.h"
-#include "app/run_inputs.h"
 #include "ik/statistics.h"
-#include "planner/scenario/gnuplot_plots.h"
 #include "planner/scenario/machine_info.h"
 #include "planner/scenario/results_writer.h"
 #include "planner/scenario/scenario_loader.h"
 #include "planner/scenario/scenario_run.h"
+#include "planner/scenario/srs_approximation.h"
 #include "planner/scenario/staged_directory.h"
-#include "scene/physics/screw_simulation.h"
+#include "planner/screw_sequence.h"
 
 namespace srsplan::app {
 
@@ -117,9 +116,9 @@ void PrintSimulationTable(const planner::RunResults& results) {
               "pen_mm", "track_rad", "contacts", "us/step", "x_realtime");
   for (const auto& o : results.solvers) {
     if (!o.simulation) continue;
-    const physics::ScrewSimulationResult& r = *o.simulation;
+    const planner::ScrewSimulationResult& r = *o.simulation;
     std::printf("  %-16s %-10s %9.4f %9.4f %10.3f %9.4f %10.2e %9zu %8.1f %9.2f\n", o.label.c_str(),
-                physics::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
+                planner::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
                 1e3 * r.max_penetration_m, r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step,
                 r.real_time_factor);
     for (const auto& c : r.robot_scene_contacts) {
@@ -149,82 +148,31 @@ void PrintPlanTable(const Scenario& s, const planner::RunResults& results) {
   }
 }
 
-planner::RunProgress Progress(const Scenario& s, bool show) {
-  if (!show) return {};
-  const std::string run = s.run_name.empty() ? s.name : s.run_name;
-  return [run](const std::string& step, const std::string& label, int done, int total) {
-    const int every = std::max(1, total / 200);
-    if (done % every == 0 || done == total) {
-      std::fprintf(stderr, "\r  %s  %-9s %-16s %7d / %d", run.c_str(), step.c_str(), label.c_str(), done, total);
-      if (done == total) std::fprintf(stderr, "\r\033[K");
-      std::fflush(stderr);
-    }
-  };
-}
-
-// A warning that names the staging folder names the results folder it became.
-std::string InTarget(std::string message, const StagedDirectory& staged) {
-  const std::string from = staged.path().string(), to = staged.target().string();
-  for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
-    message.replace(at, from.size(), to);
-  }
-  return message;
-}
-
 }  // namespace
 
 int RunScenario(const RunArgs& args) {
-  LoadOptions load;
-  load.set = args.set;
-  load.solvers = SplitSolverLabels(args.solvers);
-  load.simulate = args.simulate;
-  ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  ThrowIfInterrupted();
-  for (Scenario& s : plan.runs) s.spec.cancel = InterruptFlag();
-  const std::string out = args.out.empty() ? (fs::path("results") / plan.name).string() : args.out;
-  // An existing folder is refused here, before any solving or planning: one without srsplan's marker, or
-  // one that is or holds an input of this run (RunInputs).
-  StagedDirectory staged(out, args.force, RunInputs(plan), args.command_line);
-  const bool show_progress = !args.quiet && ::isatty(STDERR_FILENO);
-  const std::string machine = MachineDescription();
-
-  std::vector<planner::RunResults> results;
-  std::vector<nlohmann::json> metrics;
-  std::vector<fs::path> run_dirs;
-  for (const Scenario& s : plan.runs) {
-    results.push_back(Execute(s, Progress(s, show_progress)));
-    if (results.back().cancelled) throw Interrupted{};  // partial: nothing of it is written
-    const fs::path dir = plan.sweep ? staged.path() / s.run_name : staged.path();
-    metrics.push_back(WriteRunFiles(s, results.back(), dir, machine));
-    ThrowIfInterrupted();
-    run_dirs.push_back(dir);
-  }
-  if (plan.sweep) WriteSweepFile(plan, metrics, staged.path(), machine);
-
-  std::vector<std::string> warnings;
-  for (const auto& dir : run_dirs) {
-    if (!fs::exists(dir / "plots.gp")) continue;  // outputs.plots: false, or a plan without a path
-    const PlotRun p = RunGnuplot(dir);
-    if (!p.ok) {
-      const std::string where = plan.sweep ? " (" + dir.filename().string() + ")" : "";
-      warnings.push_back(p.message + (p.ran ? where : ""));
-      if (!p.ran) break;  // not installed: one warning is enough
-    }
-  }
-  // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
-  for (std::size_t i = 0; i < run_dirs.size(); ++i) {
-    if (planner::NoPlanSolved(results[i])) continue;  // nothing to replay
-    try {
-      WriteReport(run_dirs[i]);
-    } catch (const std::exception& e) {
-      warnings.push_back(std::string("no report.html: ") + e.what());
-    }
-  }
-  ThrowIfInterrupted();  // gnuplot and the reports take a while: the last point to stop before the commit
-  {
+  RunRequest request;
+  request.scenario = args.scenario;
+  request.solvers = SplitSolverLabels(args.solvers);
+  request.set = args.set;
+  request.simulate = args.simulate;
+  request.force = args.force;
+  request.progress = !args.quiet && ::isatty(STDERR_FILENO);
+  request.command_line = args.command_line;
+  request.cancel = InterruptFlag();
+  request.stop_if_cancelled = ThrowIfInterrupted;
+  request.around_commit = [](const std::function<void()>& commit) {
     const HeldInterrupts held;  // no second signal between the commit's renames
-    staged.Commit();
-  }
+    commit();
+  };
+  ScenarioPlan loaded = LoadScenarioPlan(args.scenario, ToLoadOptions(request));
+  ThrowIfInterrupted();
+  request.out = args.out.empty() ? (fs::path("results") / loaded.name).string() : args.out;
+  // report.html last, so that it inlines the plots; a report that cannot be made does not fail the run.
+  request.finish_folder = WriteRunReport;
+  const RunOutput run = RunPlan(std::move(loaded), request);
+  const ScenarioPlan& plan = run.plan;
+  const std::vector<planner::RunResults>& results = run.results;
 
   std::printf("scenario %s (%s)\n", plan.name.c_str(), plan.file.c_str());
   bool unsolved_plan = false;
@@ -235,13 +183,20 @@ int RunScenario(const RunArgs& args) {
       unsolved_plan = unsolved_plan || planner::NoPlanSolved(results[i]);
     } else {
       const std::string name = s.run_name.empty() ? s.name : s.run_name;
+      SrsSolverLabels srs_labels;
+      if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+        for (const auto& line : SrsToleranceLines(*srs, s.robot.srs_tolerance_mm, s.spec.ik.position_tolerance_m,
+                                                  srs_labels)) {
+          std::printf("%s\n", line.c_str());
+        }
+      }
       PrintTable(name + ": " + Describe(s, results[i].path), results[i].solvers);
     }
     PrintClearanceTable(results[i]);
     PrintSimulationTable(results[i]);
   }
-  std::printf("results: %s\n", staged.target().string().c_str());
-  for (const auto& w : warnings) std::fprintf(stderr, "srsplan: warning: %s\n", InTarget(w, staged).c_str());
+  std::printf("results: %s\n", run.folder.c_str());
+  for (const auto& w : run.warnings) std::fprintf(stderr, "srsplan: warning: %s\n", w.c_str());
   if (unsolved_plan) {
     std::fprintf(stderr, "srsplan: no projection found a path (results written: see metrics.json's status and message)\n");
     return kExitNotSolved;

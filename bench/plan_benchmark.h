@@ -36,11 +36,36 @@ struct PlanBenchmarkOptions {
   std::optional<double> time_limit_s;
   /** Seeds first_seed, first_seed + 1, ...; unset = the spec's task.seed. */
   std::optional<std::uint32_t> first_seed;
+  /** The optimal planner (planner::OptimalPlannerNames) runs once per budget here, so that the table
+   *  gives its path length against time; empty = the time limit alone. */
+  std::vector<double> optimal_time_limits_s;
+};
+
+/** One run of a cell. */
+struct PlanRun {
+  std::uint32_t seed{0};
+  planner::PlanStatus status{planner::PlanStatus::kNotSolved};
+  int ompl_status{0};  ///< the OMPL planner's status (planner::OmplPlannerStatusNames)
+  double planning_s{0.0};
+  double simplify_s{0.0};
+  double total_s{0.0};
+  double joint_length_rad{0.0};  ///< of a solved run
+  double max_violation{0.0};
+  double max_segment_violation{0.0};
+  int raw_states{0};
+  int simplified_states{0};
+  int path_states{0};
+  long checked_states{0};
+  long collision_queries{0};
+  long projection_calls{0};
+  bool solved() const { return status == planner::PlanStatus::kSolved; }
 };
 
 struct PlanCell {
   planner::Projection projection;
   std::string planner;
+  double time_limit_s{0.0};
+  std::vector<PlanRun> run_records;  ///< every run, in seed order
   int runs{0};
   int solved{0};
   int invalid_paths{0};
@@ -54,6 +79,9 @@ struct PlanCell {
   std::vector<double> call_us;          ///< per-call projection times, pooled over the runs
 };
 
+/** "RRTConnect", or "AITstar@0.5s" for an optimal planner's cell (its budget). */
+std::string CellPlannerLabel(const PlanCell& cell);
+
 /** The time limit and first seed the cells use (the options', else the spec's). */
 double BenchTimeLimit(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
 std::uint32_t BenchFirstSeed(const planner::RunSpec& spec, const PlanBenchmarkOptions& options);
@@ -62,13 +90,10 @@ std::uint32_t BenchFirstSeed(const planner::RunSpec& spec, const PlanBenchmarkOp
  * Runs every planner x projection cell on `spec` (kind plan), seeds first_seed, first_seed + 1, ...: the
  * spec is validated, its scene built once (the scene step: the run's world, self-collision as the file
  * says) and a start, goal or request the planner refuses is refused before the first cell. Throws
- * planner::RunSpecError naming the field (the caller prefixes the file).
+ * planner::RunSpecError naming the field (the caller prefixes the file). Empty planners = the spec's
+ * task.planner. `progress` (when given) shows the cell and run on one line, rewritten in place.
  */
 std::vector<PlanCell> RunPlanBenchmark(const planner::RunSpec& spec, const PlanBenchmarkOptions& options,
                                        std::ostream* progress);
-
-/** Our table: one line per cell (solved, median / p90 / mean planning time, path length, max |F|,
- *  projection call median / p99 and success share), then the srs speed-up over each other projection. */
-void PrintPlanTable(const std::vector<PlanCell>& cells, std::ostream& out);
 
 }  // namespace srsplan::bench

@@ -2,9 +2,10 @@
 // the tool held pointing down, a wall between start and goal), N seeded runs each, one planner's table
 // printed as soon as it is done. The scenario's validated spec is planned (every task key: its margin,
 // budgets, region, simplification); the cells vary the planner, the projection, the seed and, with
-// --time-limit, the time limit. Usage:
+// --time-limit, the time limit. With --chart-ik N: the cost of the srs_chart space's IK over N chart
+// samples of the scenario's constraint on its start's branch. Usage:
 //   srsplan_plan_benchmark [SCENARIO] [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S]
-//                          [--projections a,b|all] [--planners A,B|all]
+//                          [--projections a,b|all] [--planners A,B|all] [--chart-ik N]
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -13,16 +14,19 @@
 
 #include <unistd.h>
 
+#include "bench/chart_ik_benchmark.h"
 #include "bench/plan_benchmark.h"
+#include "bench/plan_benchmark_report.h"
 #include "planner/scenario/scenario_loader.h"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: srsplan_plan_benchmark [SCENARIO] [--runs N] [--rrtconnect-runs N] [--other-runs N] [--time-limit S]\n"
-    "                              [--projections a,b|all] [--planners A,B|all]\n"
+    "                              [--projections a,b|all] [--planners A,B|all] [--chart-ik N]\n"
     "  plans the plan scenario (default: scenarios/plan_wall.yaml) N seeded times per planner x projection\n"
-    "  (default: every planner and projection; runs 10, the scenario's time limit)\n";
+    "  (default: every feasibility planner and every projection; runs 10, the scenario's time limit);\n"
+    "  --chart-ik N times the srs_chart IK over N chart samples of the scenario instead\n";
 
 std::vector<std::string> Split(const std::string& s) {
   std::vector<std::string> out;
@@ -45,7 +49,8 @@ int Benchmark(int argc, char** argv) {
   using namespace srsplan;
   bench::PlanBenchmarkOptions options;
   options.projections = planner::AllProjections();
-  options.planners = planner::ConstrainedPlannerNames();
+  options.planners = planner::FeasibilityPlannerNames();
+  int chart_ik = 0;
   std::string scenario_file = SRSPLAN_SOURCE_DIR "/scenarios/plan_wall.yaml";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -64,9 +69,11 @@ int Benchmark(int argc, char** argv) {
       options.other_runs = static_cast<int>(Flag(a, next(), bench::kPlanRunsRange));
     } else if (a == "--time-limit") {
       options.time_limit_s = Flag(a, next(), planner::kPlanTimeLimitRange);
+    } else if (a == "--chart-ik") {
+      chart_ik = static_cast<int>(Flag(a, next(), bench::kChartIkSamplesRange));
     } else if (a == "--planners") {
       const std::string list = next();
-      if (list != "all") options.planners = Split(list);
+      options.planners = list == "all" ? planner::ConstrainedPlannerNames() : Split(list);
     } else if (a == "--projections") {
       const std::string list = next();
       if (list != "all") {
@@ -88,6 +95,15 @@ int Benchmark(int argc, char** argv) {
     throw scenario::ScenarioError(scenario_file + ": task.kind: expected a scenario with task kind plan");
   }
   const scenario::Scenario& s = plan.runs.front();
+  if (chart_ik > 0) {
+    const planner::PlanRequest& request = s.spec.plan->request;
+    const bench::ChartIkTiming t =
+        bench::MeasureChartIk(*s.spec.model, request.constraint, request.start, request.sample_region, chart_ik, 1);
+    std::printf("chart IK (%s, srs_chart on the start's branch): %d samples, %d solved, median %.2f us, p99 %.2f us, "
+                "p99.9 %.2f us, max %.2f us; slowest 1000 re-timed (best of 3): max %.2f us\n",
+                s.name.c_str(), t.samples, t.solved, t.median_us, t.p99_us, t.p999_us, t.max_us, t.retimed_max_us);
+    return 0;
+  }
   std::cout << "case " << s.name << ", runs " << options.runs;
   if (options.rrtconnect_runs) std::cout << " (RRTConnect " << *options.rrtconnect_runs << ")";
   std::cout << ", time limit " << bench::BenchTimeLimit(s.spec, options) << " s, tolerance "

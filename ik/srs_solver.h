@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ik/ik_solver.h"
@@ -16,9 +17,22 @@ struct SrsSolverOptions {
   std::optional<Eigen::VectorXd> q0;
   /** How far axes that must meet may miss each other for the arm to count as SRS (m;
    *  ExtractSrsStructure). A vendor description whose axes miss by a fraction of a millimetre can be
-   *  accepted with a larger value; the IK then works on the idealised arm and its answers miss the
-   *  URDF's FK by up to about that offset, which FK-checked errors show. */
+   *  accepted with a larger value; h and g then work on the idealised arm, whose answers miss the URDF's
+   *  FK by up to SrsStructure::idealisation_position_bound_m (up to twice that for a target that only
+   *  the URDF's arm reaches, just outside the idealised arm's reach, which h moves onto it:
+   *  internal::MoveIntoReach) unless refine_on_model removes the miss. */
   double structure_tolerance_m{1e-4};
+  /** Beyond the paper: refine every solved answer on the model's own FK and Jacobian (damped Newton steps
+   *  from the SRS answer that hold its swivel angle; ik/srs_refine_internal.h) until it meets the request's
+   *  position and rotation tolerances on the URDF's arm itself. Solved then means solved on the URDF's
+   *  arm; an answer the steps cannot bring inside the tolerances is reported kNoConvergence (q the best
+   *  iterate). Unset = on for an arm that is SRS only within a tolerance (SrsStructure::approximate), off
+   *  for an exact SRS arm, where the SRS answer already meets the tolerances and the steps would be a
+   *  no-op. */
+  std::optional<bool> refine_on_model;
+  /** Newton steps of the refinement at most, per solve, over all the candidates it tries (at most 8 from
+   *  each; each step one FK, one Jacobian and eight evaluations of the swivel angle). */
+  int refine_max_steps{32};
   /** Tolerance eps_1 of the filters of Eq. (14). */
   double eps1{1e-3};
   /** Stopping tolerance eps_tol of h, ||P4'' - P_nt|| (m), also the bound of E (Eq. 39); unset = the
@@ -32,10 +46,17 @@ struct SrsSolverOptions {
    *  taken in closed form (the same point the iteration converges to, with no eps_tol-sized residue,
    *  so repeated paths do not drift by the stopping error). */
   bool exact_fixed_point{false};
-  /** Iteration cap of h (IkOptions::max_iterations overrides it); unset = derived from the arm and eps_tol
-   *  (internal::DefaultHIterationCap: 4 times the iterations the paper's rule needs near a straight elbow,
-   *  plus 2,000,000 for a bend creeping onto its limit; 2,409,757 on the iiwa 14 at eps_tol = 1e-6). */
+  /** Iteration cap of h per initial state (IkOptions::max_iterations overrides it); unset = derived from
+   *  the arm and eps_tol (internal::DefaultHIterationCap: 4 times the iterations the paper's rule needs
+   *  near a straight elbow, plus 2,000,000 for a bend creeping onto its limit; 2,409,757 on the iiwa 14 at
+   *  eps_tol = 1e-6). */
   std::optional<int> max_iterations;
+  /** Cap on the iterations of h in one solve, over q0 and every fallback initial state together: once
+   *  spent, no further initial state is tried (kNoConvergence). Unset = kSrsTotalCapStarts times the
+   *  derived cap per initial state (4,819,514 on the iiwa 14 at eps_tol = 1e-6), or the cap per initial
+   *  state in use if that is larger: a fallback solver works at most as long as two initial states that
+   *  run to the derived cap. With refine_on_model, at most refine_max_steps Newton steps follow. */
+  std::optional<int> max_total_iterations;
   /** Threshold below which |theta_i| (i = 2, 4, 6) counts as zero in the case split of Section 2.2. */
   double zero_angle_rad{1e-9};
   /** Beyond the paper: g also tries every 2 pi shift of a coupled sum of roll joints (Eqs. 22-37) that
@@ -55,12 +76,25 @@ struct SrsSolverOptions {
   std::vector<Eigen::VectorXd> fallback_q0;
 };
 
+/** The default cap on h's iterations in one solve, in caps per initial state (SrsSolverOptions). */
+constexpr int kSrsTotalCapStarts = 2;
+
 /** Where the first mapping h starts (Section 2.1, remark (1)): the elbow P3 and the wrist P4 in the model's
  *  base frame. The paper takes them from FK(q0). */
 struct SrsInitialState {
   Eigen::Vector3d elbow_B{Eigen::Vector3d::Zero()};
   Eigen::Vector3d wrist_B{Eigen::Vector3d::Zero()};
 };
+
+/** One branch of an SRS arm: the signs of the bends theta_2, theta_4, theta_6 in the paper's convention
+ *  (shoulder, elbow, wrist), each +1 or -1. */
+struct SrsBranch {
+  std::array<int, 3> sign{{1, 1, 1}};
+  bool operator==(const SrsBranch& o) const { return sign == o.sign; }
+  bool operator!=(const SrsBranch& o) const { return sign != o.sign; }
+};
+/** "(+, -, +)": the signs of theta_2, theta_4, theta_6. */
+std::string to_string(const SrsBranch& branch);
 
 /** Counters of the last solve, for profiling (where the time goes). */
 struct SrsSolveStats {
@@ -70,6 +104,8 @@ struct SrsSolveStats {
   int accepted{0};         ///< size of E (Eq. 39)
   int slsqp_calls{0};      ///< NLopt SLSQP runs
   int q0_attempts{0};      ///< 1 + fallback initial states tried
+  bool refined{false};     ///< the refinement on the model's kinematics ran (refine_on_model)
+  int refine_steps{0};     ///< its Newton steps
 };
 
 /**
@@ -89,6 +125,9 @@ class SrsSolver final : public IkSolver {
   const RobotModel& model() const override { return model_; }
   const SrsStructure& structure() const { return srs_; }
   const SrsSolverOptions& options() const { return options_; }
+  /** Whether solved answers are refined on the model's kinematics (refine_on_model, its default resolved
+   *  for this arm). */
+  bool refines_on_model() const { return refine_; }
   std::unique_ptr<IkWorkspace> MakeWorkspace() const override;
   using IkSolver::Solve;
   void Solve(const Eigen::Isometry3d& X_BT, const Eigen::Ref<const Eigen::VectorXd>& theta_init,
@@ -102,6 +141,27 @@ class SrsSolver final : public IkSolver {
   void SolveFrom(const SrsInitialState& start, const Eigen::Isometry3d& X_BT,
                  const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
                  IkWorkspace& workspace, IkResult* result) const;
+
+  /**
+   * Beyond the paper: one bounded IK step on one branch at a given swivel, for planning in the SRS chart.
+   * The wrist point comes from X_BT (Eq. 6, first line), the elbow lies on its circle at `swivel_rad` (as
+   * SwivelAngle measures it; the point InitialStateFromSwivel gives, which is h's limit point when no
+   * joint limit acts), and g (Eqs. 11-41) tries only the signs of `branch`, so C_1-7 holds one candidate
+   * per 2 pi shift of a roll joint; Theta_init picks among those (Eq. 41). No iteration: the cost is
+   * bounded (a few microseconds). Status kOutOfReach when the wrist point lies outside the triangle's
+   * range (or on the shoulder, where the swivel is undefined); kNoCandidateInLimits when the branch's
+   * answer is outside the limits (a bend of the wrong sign or beyond its limit, a roll joint beyond
+   * its). The errors of a solved result are those g accepted its candidate with (the paper's FK of the
+   * SRS structure, which matches the URDF's to SrsSolverOptions::structure_tolerance_m; one FK less per
+   * call). Allocation-free once result->q has 7 entries.
+   */
+  void SolveOnBranch(const Eigen::Isometry3d& X_BT, double swivel_rad, const SrsBranch& branch,
+                     const Eigen::Ref<const Eigen::VectorXd>& theta_init, const IkOptions& options,
+                     IkWorkspace& workspace, IkResult* result) const;
+
+  /** The branch of q (URDF convention), or nullopt when a bend theta_2, theta_4 or theta_6 is within
+   *  SrsSolverOptions::zero_angle_rad of zero (on the boundary between two branches). */
+  std::optional<SrsBranch> BranchOf(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
   /** h's initial state of q0 (URDF convention): its elbow and wrist by FK. Allocation-free. */
   SrsInitialState InitialStateFromJoints(const Eigen::Ref<const Eigen::VectorXd>& q0) const;
@@ -144,6 +204,8 @@ class SrsSolver final : public IkSolver {
   PaperJointLimits limits_;
   Eigen::Isometry3d X_CB_, X_T7_;
   std::vector<Start> starts_;
+  double reach_slack_m_{0.0};  // WristReachSlack
+  bool refine_{false};
 };
 
 }  // namespace srsplan

@@ -2,7 +2,7 @@
 #include "planner/heap_optional.h"
 
 #include "planner/simulation_spec.h"
-#include "scene/physics/screw_simulation.h"
+#include "planner/screw_sequence.h"
 
 namespace srsplan::planner {
 
@@ -35,6 +35,6 @@ void HeapOptional<T>::reset() noexcept {
 }
 
 template class HeapOptional<SimulationSpec>;
-template class HeapOptional<physics::ScrewSimulationResult>;
+template class HeapOptional<ScrewSimulationResult>;
 
 }  // namespace srsplan::planner

@@ -17,11 +17,9 @@
 #include "scene/robot_geometry.h"
 #include "scene/trajectory_clearance.h"
 
-namespace srsplan::physics {
-struct ScrewSimulationResult;  // scene/physics/screw_simulation.h (not included here)
-}  // namespace srsplan::physics
-
 namespace srsplan::planner {
+
+struct ScrewSimulationResult;  // planner/screw_sequence.h (not included here)
 
 /** @file What a run produced: the output of planner::RunPipeline (run_pipeline.h). */
 
@@ -53,7 +51,7 @@ struct SolverOutcome {
   /** With `q0: auto`: what the search chose. */
   std::optional<Q0SearchResult> q0_search;
   /** The physics check of the solution (the simulation step); unset when not simulated. */
-  HeapOptional<physics::ScrewSimulationResult> simulation;
+  HeapOptional<ScrewSimulationResult> simulation;
 };
 
 /** What a run produced. */

@@ -12,7 +12,7 @@ namespace srsplan::planner {
 /** The simulation input of one solver's solution of a screw run (obstacles: the spec's scene), as the
  *  simulation step (run_steps.h) builds it. Precondition: a screw task (Validate refuses simulate for any
  *  other; std::invalid_argument otherwise). */
-physics::ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
+ScrewSimulationInput MakeScrewSimulationInput(const RunSpec& spec, const SimulationSpec& sim,
                                                        const physics::PartModel& gripper,
                                                        const physics::PartModel& bolt,
                                                        const RobotGeometry& geometry, const PathSolution& solution);

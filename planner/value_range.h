@@ -71,6 +71,10 @@ inline constexpr ValueRange kMotionStepRange{1e-4, 1.0, false, false, "rad"};
 inline constexpr ValueRange kSrsToleranceMmRange{0.0, 100.0, true, false, "mm"};
 /** A planner's wall-time budget per plan (s). */
 inline constexpr ValueRange kPlanTimeLimitRange{0.0, 3600.0, true, false, "s"};
+/** srs_chart: the weight of a metre of tool travel against a radian in the chart's distance (rad/m). */
+inline constexpr ValueRange kChartLengthWeightRange{0.0, 1000.0, true, false, "rad/m"};
+/** srs_chart: relaxation passes over the simplified solution's waypoints. */
+inline constexpr ValueRange kChartRelaxPassesRange{0.0, 1000.0, false, true, ""};
 /** A planner's iteration budget per plan. */
 inline constexpr ValueRange kPlanIterationsRange{1.0, 1e9, false, true, ""};
 

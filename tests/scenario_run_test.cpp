@@ -9,12 +9,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "planner/scenario/scenario_loader.h"
 #include "ik/solver_registry.h"
+#include "scene/robot_geometry.h"
+#include "tests/clearance_oracle.h"
 #include "tests/test_support.h"
 
 namespace srsplan {
@@ -35,6 +39,24 @@ nlohmann::json Metrics(const fs::path& dir) { return nlohmann::json::parse(ReadT
 std::size_t Lines(const fs::path& file) {
   const std::string text = ReadText(file);
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The test's own clearance of solver `label`'s written path (trajectory_<label>.csv in `out`) in the
+// scene of `scenario` (loaded here by the scenario loader): the capsule oracle of clearance_oracle.h at
+// every point and, with `motions`, along the straight joint motion between points at the scenario's
+// motion step.
+srsplan::testing::PathClearance OracleClearance(const std::string& scenario, const fs::path& out,
+                                                const std::string& label, bool motions) {
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(scenario));
+  const scenario::Scenario& s = plan.runs.front();
+  EXPECT_TRUE(s.spec.scene.has_value());
+  EXPECT_EQ(s.spec.scene->world.model, CollisionModel::kCapsules) << "the oracle knows capsules only";
+  const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
+  const auto path = srsplan::testing::TrajectoryJoints(out / ("trajectory_" + label + ".csv"), s.model->num_joints());
+  EXPECT_GE(path.size(), 2u);
+  return srsplan::testing::CapsuleClearanceAlongPath(
+      *s.model, geometry, s.spec.scene->obstacles, s.spec.scene->world.ignored_pairs, nullptr, path,
+      motions ? s.spec.scene->check.motion.max_step_rad : std::numeric_limits<double>::infinity());
 }
 
 // Table III: SRS returns to its start after 20 cycles (both stopping rules of h), KDL and TRAC-IK drift.
@@ -250,12 +272,21 @@ TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
   EXPECT_TRUE(srs.at("first_collision").is_null());
   EXPECT_GT(srs.at("min_clearance_m").get<double>(), 0.02);
   EXPECT_GT(srs.at("mesh_min_clearance_m").get<double>(), 0.02);
+  // The claims by the test's own distances, not only by the run's figures: SRS's written path (points
+  // and the motion between them) clears the pillar by 20 mm; the swinging elbows enter it.
+  const auto srs_oracle = OracleClearance("screw_near_pillar.yaml", out, "srs", true);
+  EXPECT_GT(srs_oracle.min_clearance_m, 0.02) << srs_oracle.where << ": " << srs_oracle.link;
+  EXPECT_NEAR(srs.at("min_clearance_m").get<double>(),
+              OracleClearance("screw_near_pillar.yaml", out, "srs", false).min_clearance_m, 1e-9);
   for (const char* label : {"kdl", "tracik_distance"}) {
     SCOPED_TRACE(label);
     const auto& s = m.at("solvers").at(label);
     EXPECT_GT(s.at("collision_points").get<int>(), 0);
     EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
     EXPECT_EQ(s.at("first_collision").at("obstacle").get<std::string>(), "pillar");
+    const auto oracle = OracleClearance("screw_near_pillar.yaml", out, label, false);
+    EXPECT_LT(oracle.min_clearance_m, 0.0);
+    EXPECT_EQ(oracle.obstacle, "pillar");
   }
   // The scene section and one clearance file per solver (a row per point, a column per link).
   const auto& scene = m.at("scene");
@@ -297,6 +328,13 @@ TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   EXPECT_LT(srs.at("min_clearance_m").get<double>(), 0.0) << "q0 = 0 keeps the elbow above the tool, into the wall";
   EXPECT_GT(automatic.at("min_clearance_m").get<double>(), 0.0);
   EXPECT_EQ(automatic.at("collision_points").get<int>(), 0);
+  // By the test's own distances: srs_auto's written path (points and motions) clears the wall, srs's
+  // enters it.
+  const auto auto_oracle = OracleClearance("circle_near_wall.yaml", out, "srs_auto", true);
+  EXPECT_GT(auto_oracle.min_clearance_m, 0.0) << auto_oracle.where << ": " << auto_oracle.link;
+  const auto srs_oracle = OracleClearance("circle_near_wall.yaml", out, "srs", false);
+  EXPECT_LT(srs_oracle.min_clearance_m, 0.0);
+  EXPECT_EQ(srs_oracle.obstacle, "wall");
   EXPECT_GE(automatic.at("min_clearance_m").get<double>(), automatic.at("q0_search").at("baseline_min_clearance_m").get<double>());
   EXPECT_NEAR(automatic.at("q0_search").at("baseline_min_clearance_m").get<double>(), srs.at("min_clearance_m").get<double>(),
               1e-9) << "the baseline is the q0 = 0 run";
@@ -304,6 +342,47 @@ TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   EXPECT_LE(automatic.at("final_drift_rad").get<double>(), 1e-9);
   EXPECT_LE(srs.at("final_drift_rad").get<double>(), 1e-9);
   EXPECT_EQ(m.at("solver_names").at("srs_auto").get<std::string>(), "srs");
+}
+
+TEST(ScenarioRun, AnArmSrsOnlyWithinAToleranceIsRefinedDriftFreeAndItsElbowChecked) {
+  // The offset test arm (tests/data/iiwa14_offset.urdf: axes 0.2 mm and 0.436 mm off) on the wall
+  // scenario. Refined (the default on such an arm) the SRS IK meets the 1e-6 m tolerance on the URDF's own
+  // FK at every point and returns to its start; unrefined it misses by up to the idealisation bound,
+  // 2 sin(60 deg) (0.2 + 0.386) mm + 2 sin(87.5 deg) 0.406 mm = 1.826 mm, which the run prints and records.
+  ScopedTempDir tmp("scenario_run");
+  const fs::path out = tmp / "offset";
+  const std::string urdf = SRSPLAN_SOURCE_DIR "/tests/data/iiwa14_offset.urdf";
+  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
+                                           "' --set outputs.plots=false --set task.cycles=2 --set task.points_per_cycle=40"
+                                           " --set 'robot.urdf=" + urdf + "' --set robot.srs_tolerance_mm=0.5"
+                                           " --set 'solvers.plain={solver: srs_exact, refine_on_model: false}'"
+                                           " --solvers srs,plain");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("SRS tolerance 0.500 mm; axis offsets measured: shoulder 0.200 mm, elbow 0.000 mm, wrist 0.436 mm"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("refined on the URDF's kinematics (srs): strict errors up to the tolerance (1e-06 m)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not refined (plain): strict errors up to about 1.827 mm"), std::string::npos) << r.out;
+  const auto m = Metrics(out);
+  const auto& robot = m.at("robot");
+  EXPECT_DOUBLE_EQ(robot.at("srs_tolerance_mm").get<double>(), 0.5);
+  EXPECT_NEAR(robot.at("srs_offsets_mm").at("wrist").get<double>(), 0.436, 0.001);
+  EXPECT_NEAR(robot.at("srs_idealisation_bound_mm").get<double>(),
+              2 * std::sin(M_PI / 3) * (0.2 + 0.386) + 2 * std::sin(87.5 * M_PI / 180) * 0.406, 1e-5);
+  EXPECT_EQ(robot.at("srs_refinement").at("srs"), true);
+  EXPECT_EQ(robot.at("srs_refinement").at("plain"), false);
+  const auto& refined = m.at("solvers").at("srs");
+  EXPECT_EQ(refined.at("failures").get<int>(), 0);
+  EXPECT_EQ(refined.at("strict_failures").get<int>(), 0);
+  EXPECT_LE(refined.at("max_position_error_m").get<double>(), 1e-6);
+  EXPECT_LE(refined.at("final_drift_rad").get<double>(), 1e-9);
+  const auto& plain = m.at("solvers").at("plain");
+  EXPECT_EQ(plain.at("failures").get<int>(), 0);
+  EXPECT_EQ(plain.at("strict_failures").get<int>(), 81);
+  EXPECT_GT(plain.at("max_position_error_m").get<double>(), 1e-4);
+  EXPECT_LE(plain.at("max_position_error_m").get<double>(), 1.8273e-3);
+  // The elbow links are found at the run's tolerance: the elbow's clearance to the wall is measured.
+  EXPECT_TRUE(refined.at("min_elbow_clearance_m").is_number()) << refined.dump();
 }
 
 TEST(ScenarioRun, BadScenesNameTheFileAndTheField) {

@@ -20,6 +20,7 @@
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "ik/joint_sampling.h"
 #include "ik/kinematics.h"
@@ -150,6 +151,26 @@ inline CliRun RunSrsplan(const std::filesystem::path& dir, const std::string& ar
   return RunProgram(dir, SRSPLAN_BINARY, args, env);
 }
 
+// The CLI's output files, read through these helpers only (so a change of columns or keys is made here).
+
+/** A CSV file with a header line: cells as text, looked up by column name. */
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  /** Index of column `name`; fails the test and returns -1 when there is none. */
+  int Column(const std::string& name) const;
+  /** Column `name` of every row as numbers. */
+  std::vector<double> Numbers(const std::string& name) const;
+};
+CsvTable ReadCsv(const std::filesystem::path& file);
+
+/** The joint vectors of a trajectory_<label>.csv (`run`: columns q1..qN; a plan: q1_rad..qN_rad), one per
+ *  row, in the file's order. */
+std::vector<Eigen::VectorXd> TrajectoryJoints(const std::filesystem::path& csv, int num_joints);
+
+/** metrics.json of a plan run: the figures of projection `label` (keys `solved`, `max_violation`, ...). */
+const nlohmann::json& PlanProjectionMetrics(const nlohmann::json& metrics, const std::string& label);
+
 /** Options that find the bundled iiwa meshes from a URDF written anywhere. */
 // One triangle (0,0,0), (x_mm,0,0), (0,y_mm,0) in COLLADA 1.4.1, written in millimetres (unit tag 0.001)
 // with Z up.
@@ -195,12 +216,14 @@ inline Eigen::VectorXd RandomJoints(const RobotModel& model, std::mt19937_64& rn
 }
 
 /** The real LBR iiwa's standard DH parameters (a_i = 0), written out here so the tests do not share
- *  code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i); URDF joint convention (joint 4 included). */
-inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
+ *  code with ik/: A_i = Rz(theta_i) Tz(d_i) Rx(alpha_i); URDF joint convention (joint 4 included).
+ *  The product A_1 ... A_frames: the tool flange for 7; for 3 its origin is the elbow point (the
+ *  origin of joint 4's frame, where the upper and lower arm meet). */
+inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q, int frames = 7) {
   const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
   const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 7; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const double ct = std::cos(q[i]), st = std::sin(q[i]);
     const double ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
     Eigen::Matrix4d A;
@@ -213,6 +236,39 @@ inline Eigen::Isometry3d IiwaDhForwardKinematics(const Eigen::VectorXd& q) {
   Eigen::Isometry3d X;
   X.matrix() = T;
   return X;
+}
+
+/** The iiwa's shoulder P2, elbow P3 and wrist P4 in the base frame by the DH chain above (the origins
+ *  of frames 1, 3 and 5 of d = 0.36, 0, 0.42, 0, 0.40, 0, 0.126). */
+struct IiwaArmPoints {
+  Eigen::Vector3d shoulder, elbow, wrist;
+};
+inline IiwaArmPoints IiwaDhArmPoints(const Eigen::VectorXd& q) {
+  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
+  const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  IiwaArmPoints p;
+  for (int i = 0; i < 5; ++i) {
+    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
+    Eigen::Matrix4d A;
+    A << ct, -st * ca, st * sa, 0.0, st, ct * ca, -ct * sa, 0.0, 0.0, sa, ca, d[i], 0.0, 0.0, 0.0, 1.0;
+    T = T * A;
+    if (i == 0) p.shoulder = T.block<3, 1>(0, 3);
+    if (i == 2) p.elbow = T.block<3, 1>(0, 3);
+    if (i == 4) p.wrist = T.block<3, 1>(0, 3);
+  }
+  return p;
+}
+
+/** The swivel angle as srsplan defines it (SrsSolver::SwivelAngle's documentation), written out here on
+ *  the DH points: the elbow's angle about the shoulder-wrist axis u from the plane holding u and the
+ *  base's z axis, positive by the right hand about u. */
+inline double IiwaDhSwivel(const Eigen::VectorXd& q) {
+  const IiwaArmPoints p = IiwaDhArmPoints(q);
+  const Eigen::Vector3d u = (p.wrist - p.shoulder).normalized();
+  const Eigen::Vector3d ref = (Eigen::Vector3d::UnitZ() - u.z() * u).normalized();
+  const Eigen::Vector3d e = (p.elbow - p.shoulder) - (p.elbow - p.shoulder).dot(u) * u;
+  return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
 }
 
 /** Position error (m) and rotation angle (rad) between two poses, computed here (the angle from the
@@ -235,6 +291,19 @@ inline PoseGap IiwaPoseGap(const Eigen::VectorXd& q, const Eigen::Isometry3d& X)
  *  instantiates the SVD once). JacobiSVD<Jacobian>, not <MatrixXd>: the test executable would export a
  *  MatrixXd instantiation, which then preempts the one inside libompl (OMPL's Newton projection asserts). */
 Eigen::VectorXd SingularValues(const Jacobian& J);
+
+/** Counts the heap allocations (this test program's operator new, test_support.cpp) made while it lives. */
+class CountAllocations {
+ public:
+  CountAllocations();
+  ~CountAllocations();
+  CountAllocations(const CountAllocations&) = delete;
+  CountAllocations& operator=(const CountAllocations&) = delete;
+  long count() const;
+
+ private:
+  long start_;
+};
 
 /** Prints q with full precision, for reproducers in SCOPED_TRACE. */
 inline std::string Reproducer(const std::string& label, std::uint64_t seed, int index, const Eigen::VectorXd& q) {

@@ -6,6 +6,7 @@ add_library(srsplan_scenario
   atomic_file.cpp
   machine_info.cpp
   robot_args.cpp
+  srs_report.cpp
   yaml_reader.cpp
   joint_fields.cpp
   solvers_section.cpp
@@ -18,7 +19,9 @@ add_library(srsplan_scenario
   scenario_run.cpp
   results_marker.cpp
   staged_directory.cpp
+  run_inputs.cpp
   results_writer.cpp
+  srs_approximation.cpp
   gnuplot_plots.cpp
 )
 add_library(srsplan::scenario ALIAS srsplan_scenario)

@@ -9,6 +9,7 @@
 #include "planner/constrained/tool_constraint.h"
 #include "planner/scenario/atomic_file.h"
 #include "planner/scenario/gnuplot_plots.h"
+#include "planner/scenario/srs_approximation.h"
 
 namespace srsplan::scenario {
 
@@ -350,22 +351,23 @@ std::string SceneOutlineCsv(const planner::SceneSpec& scene, int a_axis, int b_a
 std::string SceneTopViewCsv(const planner::SceneSpec& scene) { return SceneOutlineCsv(scene, 0, 1, "x_m,y_m"); }
 std::string SceneSideViewCsv(const planner::SceneSpec& scene) { return SceneOutlineCsv(scene, 0, 2, "x_m,z_m"); }
 
-std::string SimulationCsv(const physics::ScrewSimulationResult& result) {
-  std::string out = "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m\n";
+std::string SimulationCsv(const planner::ScrewSimulationResult& result) {
+  std::string out =
+      "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m,bolt_state\n";
   for (const auto& sample : result.samples) {
     char time[40];
     std::snprintf(time, sizeof time, "%.17g", sample.time_s);
-    out += std::string(time) + "," + physics::to_string(sample.phase) + "," + std::to_string(sample.stroke);
+    out += std::string(time) + "," + planner::to_string(sample.phase) + "," + std::to_string(sample.stroke);
     for (double v : {sample.depth_m, sample.commanded_depth_m, sample.slip_deg, sample.tracking_error_rad,
                      sample.grip_force_n, sample.finger_m}) {
       Append(&out, v);  // ",value"
     }
-    out += "\n";
+    out += std::string(",") + planner::to_string(sample.bolt_state) + "\n";
   }
   return out;
 }
 
-nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
+nlohmann::json SimulationJson(const planner::ScrewSimulationResult& r) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const auto& c : r.robot_scene_contacts) {
     contacts.push_back({{"link", c.robot_link},
@@ -376,7 +378,7 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
                         {"max_force_n", c.max_force_n}});
   }
   nlohmann::json j;
-  j["status"] = physics::to_string(r.status);
+  j["status"] = planner::to_string(r.status);
   j["message"] = r.message;
   j["depth_m"] = r.depth_m;
   j["commanded_depth_m"] = r.commanded_depth_m;
@@ -386,6 +388,11 @@ nlohmann::json SimulationJson(const physics::ScrewSimulationResult& r) {
   j["max_contact_force_n"] = r.max_contact_force_n;
   j["max_grip_force_n"] = r.max_grip_force_n;
   j["max_tracking_error_rad"] = r.max_tracking_error_rad;
+  j["seated"] = r.seated;
+  j["seated_at_s"] = r.seated_at_s;
+  j["turn_while_seated_deg"] = r.turn_while_seated_deg;
+  j["stroke_start_s"] = r.stroke_start_s;
+  j["reset_start_s"] = r.reset_start_s;
   j["robot_scene_contacts"] = contacts;
   j["real_time_factor"] = r.real_time_factor;
   j["wall_real_time_factor"] = r.wall_real_time_factor;
@@ -420,11 +427,13 @@ nlohmann::json SimulationSettingsJson(const planner::SimulationSpec& spec) {
   j["grip_force_n"] = spec.grip_force_n;
   j["finger_speed_m_s"] = spec.finger_speed_m_s;
   j["thread_friction_torque_nm"] = spec.thread_friction_torque_nm;
+  j["seating_torque_nm"] = spec.seating_torque_nm;
+  j["global_cfm"] = p.global_cfm;
   j["open_clearance_m"] = spec.open_clearance_m;
   j["speed_fraction"] = spec.options.speed_fraction;
   j["approach_lift_m"] = spec.options.approach_lift_m;
-  j["close_time_s"] = spec.options.close_time_s;
-  j["open_time_s"] = spec.options.open_time_s;
+  j["close_timeout_s"] = spec.options.close_timeout_s;
+  j["open_timeout_s"] = spec.options.open_timeout_s;
   j["gripper_urdf"] = spec.gripper_urdf;
   j["bolt_urdf"] = spec.bolt_urdf;
   return j;
@@ -447,6 +456,30 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
     if (plan) WriteFileAtomically((dir / "scene_sideview.csv").string(), SceneSideViewCsv(*s.spec.scene));
   }
   if (path.closed) WriteFileAtomically((dir / "drift.csv").string(), DriftCsv(outcomes));
+  const nlohmann::json j = RunMetricsJson(s, results, machine);
+  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
+  if (s.plots) {
+    PlotSpec spec;
+    spec.title = s.run_name.empty() ? s.name : s.run_name;
+    for (const auto& o : outcomes) {
+      if (!plan || o.plan->result.solved()) spec.labels.push_back(o.label);
+    }
+    spec.num_joints = s.model->num_joints();
+    spec.closed = path.closed;
+    spec.plan = plan;
+    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task) && !plan;
+    spec.scene = s.spec.scene.has_value();
+    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
+    spec.simulation = s.spec.simulate.has_value();
+    if (!spec.labels.empty()) WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
+  }
+  return j;
+}
+
+nlohmann::json RunMetricsJson(const Scenario& s, const planner::RunResults& results, const std::string& machine) {
+  const auto& outcomes = results.solvers;
+  const planner::CartesianPath& path = results.path;
+  const bool plan = s.spec.kind() == planner::RunKind::kPlan;
   nlohmann::json j;
   j["schema_version"] = kResultsSchemaVersion;
   j["scenario"] = s.name;
@@ -482,6 +515,10 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
                 {"tip_link", s.model->tip_link()},
                 {"package_path", s.robot.package_path},
                 {"srs_tolerance_mm", s.robot.srs_tolerance_mm}};
+  SrsSolverLabels srs_labels;
+  if (const auto srs = RunSrsStructure(s, &srs_labels)) {
+    AddSrsToleranceJson(*srs, s.spec.ik.position_tolerance_m, srs_labels, &j["robot"]);
+  }
   // The registered name of the solver that ran under each label (its name(), from the registry; a
   // plan's projection).
   nlohmann::json names = nlohmann::json::object();
@@ -499,27 +536,15 @@ nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& resul
     }
     j["simulation"] = sim;
   }
-  WriteFileAtomically((dir / "metrics.json").string(), j.dump(2) + "\n");
-  if (s.plots) {
-    PlotSpec spec;
-    spec.title = s.run_name.empty() ? s.name : s.run_name;
-    for (const auto& o : outcomes) {
-      if (!plan || o.plan->result.solved()) spec.labels.push_back(o.label);
-    }
-    spec.num_joints = s.model->num_joints();
-    spec.closed = path.closed;
-    spec.plan = plan;
-    spec.tip_height = std::holds_alternative<planner::ScrewTask>(s.spec.task) && !plan;
-    spec.scene = s.spec.scene.has_value();
-    if (s.spec.scene) spec.clearance_margin_m = s.spec.scene->world.clearance_margin_m;
-    spec.simulation = s.spec.simulate.has_value();
-    if (!spec.labels.empty()) WriteFileAtomically((dir / "plots.gp").string(), PlotScript(spec));
-  }
   return j;
 }
 
 void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const fs::path& dir,
                     const std::string& machine) {
+  WriteFileAtomically((dir / "sweep.json").string(), SweepJson(plan, metrics, machine).dump(2) + "\n");
+}
+
+nlohmann::json SweepJson(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::string& machine) {
   nlohmann::json runs = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.runs.size() && i < metrics.size(); ++i) {
     const Scenario& s = plan.runs[i];
@@ -534,7 +559,7 @@ void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>&
   j["file"] = plan.file;
   j["machine"] = machine;
   j["runs"] = runs;
-  WriteFileAtomically((dir / "sweep.json").string(), j.dump(2) + "\n");
+  return j;
 }
 
 }  // namespace srsplan::scenario

@@ -14,7 +14,7 @@
 #include "planner/run_pipeline.h"
 #include "planner/scenario/scenario_loader.h"
 #include "planner/simulation_spec.h"
-#include "scene/physics/screw_simulation.h"
+#include "planner/screw_sequence.h"
 
 namespace srsplan::scenario {
 
@@ -37,10 +37,16 @@ inline constexpr int kResultsSchemaVersion = 1;
 nlohmann::json WriteRunFiles(const Scenario& s, const planner::RunResults& results, const std::filesystem::path& dir,
                              const std::string& machine);
 
+/** metrics.json's object of one run (what WriteRunFiles writes), without writing anything. */
+nlohmann::json RunMetricsJson(const Scenario& s, const planner::RunResults& results, const std::string& machine);
+
 /** Writes a sweep's sweep.json into `dir`: the sweep's name, file, machine and per run its folder, scenario,
  *  position tolerance and solvers' metrics (`metrics`, as WriteRunFiles returned them, in plan.runs' order). */
 void WriteSweepFile(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::filesystem::path& dir,
                     const std::string& machine);
+
+/** sweep.json's object (what WriteSweepFile writes), without writing anything. */
+nlohmann::json SweepJson(const ScenarioPlan& plan, const std::vector<nlohmann::json>& metrics, const std::string& machine);
 
 using planner::SolverOutcome;
 
@@ -91,15 +97,16 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene);
 std::string SceneSideViewCsv(const planner::SceneSpec& scene);
 
 /** simulation_<label>.csv: the physics run's time series, one row per sample: `time_s, phase, stroke,
- *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m`. */
-std::string SimulationCsv(const physics::ScrewSimulationResult& result);
+ *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m, bolt_state`
+ *  (threaded, seated, or off_helix / past_seat: states the thread forbids, whose depth is not a depth). */
+std::string SimulationCsv(const planner::ScrewSimulationResult& result);
 
 /** The per-solver object of metrics.json's `simulation` section: depth_m, commanded_depth_m,
  *  max_slip_deg_per_stroke, slip_deg_per_stroke, max_penetration_m, max_contact_force_n, max_grip_force_n,
  *  max_tracking_error_rad, robot_scene_contacts (a list of {link, obstacle, begin_s, end_s, max_depth_m,
  *  max_force_n}), real_time_factor (simulated over CPU time), wall_real_time_factor, us_per_step, steps,
  *  simulated_s, mlcp_fallbacks, status and message. */
-nlohmann::json SimulationJson(const physics::ScrewSimulationResult& result);
+nlohmann::json SimulationJson(const planner::ScrewSimulationResult& result);
 
 /** metrics.json's `simulation_settings`: the world's solver, step, iterations, gravity, friction,
  *  restitution, margins, gripper and thread figures and the parts' files. */

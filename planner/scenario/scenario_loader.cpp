@@ -192,6 +192,22 @@ Scenario BuildScenario(const Doc& doc, const YAML::Node& root, RunBuild* b) {
     planner::SimulationSpec sim = b->simulate.spec;
     if (sim.gripper_urdf.empty()) sim.gripper_urdf = SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf";
     if (sim.bolt_urdf.empty()) sim.bolt_urdf = SRSPLAN_SOURCE_DIR "/meshes/m6_bolt/urdf/m6_bolt.urdf";
+    // grip_force_n's range is the gripper's: up to its finger joint's effort.
+    double effort = 0.0;
+    try {
+      for (const auto& link : physics::LoadPartModel(sim.gripper_urdf).links) {
+        if (link.joint == physics::PartJointKind::kPrismatic) {
+          effort = link.effort;
+          break;
+        }
+      }
+    } catch (const ModelError& e) {
+      doc.Fail("simulate.gripper_urdf", e.what());
+    }
+    if (!(sim.grip_force_n <= effort)) {
+      doc.Fail("simulate.grip_force_n", "expected a force in (0, " + Num(effort) + "] N (the finger joint's effort in " +
+                                            fs::path(sim.gripper_urdf).filename().string() + "), got " + Num(sim.grip_force_n));
+    }
     s.spec.simulate = sim;
   }
   // The checks of the run as a whole (planner::Validate), in the file's terms.
@@ -317,6 +333,37 @@ ScenarioPlan LoadScenarioPlan(const std::string& path, const LoadOptions& option
     }
   }
   return plan;
+}
+
+SolverOptions ParseSolverOptions(const RobotModel& model, double srs_tolerance_m, const std::string& name,
+                                 const std::string& options_yaml, const std::string& tolerances_yaml,
+                                 const std::string& source) {
+  using namespace internal;
+  const Doc doc(source);
+  auto load = [&](const std::string& text, const std::string& field) {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      doc.Fail(field, "malformed: " + e.msg);
+    }
+  };
+  const YAML::Node options = load(options_yaml, "");
+  const YAML::Node tolerances = load(tolerances_yaml, "tolerances");
+  if (!FindSolver(name)) doc.Fail("", "unknown solver '" + name + "' (expected one of: " + SolverNameList() + ")");
+  if (Has(options, "solver")) doc.Fail("solver", "not an option here (the solver is named by its name)");
+  Ctx ctx{doc, &model, std::nullopt, ""};
+  try {
+    ctx.srs = ExtractSrsStructure(model, srs_tolerance_m);
+  } catch (const ModelError& e) {
+    ctx.srs_error = e.what();
+  }
+  Scenario s;
+  RunBuild b;
+  b.s = &s;
+  if (!tolerances.IsNull()) TolerancesSection().Read(ctx, tolerances, "tolerances", &b);
+  SolverOptions out{ParseSolver(ctx, name, options, "", s.spec.ik, srs_tolerance_m), s.spec.ik};
+  if (out.entry.q0_auto) doc.Fail("q0", "auto needs a scene (it maximises the clearance of a scenario's path); give a joint list");
+  return out;
 }
 
 }  // namespace srsplan::scenario

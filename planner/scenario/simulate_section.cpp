@@ -16,7 +16,7 @@ constexpr planner::ValueRange kGripperTimeRange{0.0, 60.0, true, false, "s"};
 
 const Section<SimulateBuild>& SimulateSection() {
   using P = physics::PhysicsSettings;
-  using O = physics::ScrewSimulationOptions;
+  using O = planner::ScrewSimulationOptions;
   using S = planner::SimulationSpec;
   static const Section<SimulateBuild> s{{
       {"enabled", "false", "play every solver's trajectory in the Bullet world (also `srsplan run --simulate`)",
@@ -68,7 +68,7 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.settings.residual_threshold = internal::NonNegative(c.doc, n, f);
        }},
-      {"grip_force_n", Num(S{}.grip_force_n), "force of each finger's closing motor (N), up to the finger joint's effort",
+      {"grip_force_n", Num(S{}.grip_force_n), "force of each finger's closing motor (N), in (0, the finger joint's effort]",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) { b->spec.grip_force_n = internal::Positive(c.doc, n, f); }},
       {"finger_speed_m_s", Num(S{}.finger_speed_m_s), "closing and opening speed of each finger (m/s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
@@ -77,6 +77,10 @@ const Section<SimulateBuild>& SimulateSection() {
       {"thread_friction_torque_nm", Num(S{}.thread_friction_torque_nm), "friction torque of the thread (N m); the pitch is the task's",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.thread_friction_torque_nm = internal::NonNegative(c.doc, n, f);
+       }},
+      {"seating_torque_nm", Num(S{}.seating_torque_nm), "torque that turns the bolt further once its head bears on the plate (N m)",
+       [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
+         b->spec.seating_torque_nm = internal::NonNegative(c.doc, n, f);
        }},
       Ranged(kOpenClearanceRange, Field<SimulateBuild>{"open_clearance_m", Num(S{}.open_clearance_m), "gap between each pad and the head when the gripper opens between strokes",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
@@ -92,13 +96,15 @@ const Section<SimulateBuild>& SimulateSection() {
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
          b->spec.options.approach_lift_m = internal::NumberIn(c.doc, n, f, kApproachLiftRange);
        }}),
-      Ranged(kGripperTimeRange, Field<SimulateBuild>{"close_time_s", Num(O{}.close_time_s), "time given to the gripper to close on the head (s)",
+      Ranged(kGripperTimeRange, Field<SimulateBuild>{"close_timeout_s", Num(O{}.close_timeout_s),
+       "most time given to the gripper to close: a stroke starts once both pads press with the grip force (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.close_time_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
+         b->spec.options.close_timeout_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
        }}),
-      Ranged(kGripperTimeRange, Field<SimulateBuild>{"open_time_s", Num(O{}.open_time_s), "time given to the gripper to open (s)",
+      Ranged(kGripperTimeRange, Field<SimulateBuild>{"open_timeout_s", Num(O{}.open_timeout_s),
+       "most time given to the gripper to open: a reset starts once both fingers are open and clear of the head (s)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {
-         b->spec.options.open_time_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
+         b->spec.options.open_timeout_s = internal::NumberIn(c.doc, n, f, kGripperTimeRange);
        }}),
       {"gripper_urdf", "the bundled gripper_2f85 URDF", "the gripper (relative to the scenario file)",
        [](Ctx& c, const YAML::Node& n, const std::string& f, SimulateBuild* b) {

@@ -98,7 +98,7 @@ std::string WhyNotReplaceable(const fs::path& target, const std::vector<std::str
 }
 
 StagedDirectory::StagedDirectory(const std::string& target, bool replace, const std::vector<std::string>& inputs,
-                                 const std::string& command_line)
+                                 const std::string& command_line, const std::string& replace_option)
     : replace_(replace) {
   if (target.empty()) throw std::runtime_error("--out: expected a folder name");
   target_ = Absolute(target);
@@ -111,7 +111,7 @@ StagedDirectory::StagedDirectory(const std::string& target, bool replace, const 
   }
   if (above_cwd) throw std::runtime_error(target + ": refusing to write results over the current folder or one above it");
   if (fs::exists(fs::symlink_status(target_, ec))) {
-    if (!replace_) throw std::runtime_error(target + ": already exists (pass --force to replace it)");
+    if (!replace_) throw std::runtime_error(target + ": already exists (pass " + replace_option + " to replace it)");
     const std::string why = WhyNotReplaceable(target_, inputs);
     if (!why.empty()) throw std::runtime_error(target + ": " + why);
   }

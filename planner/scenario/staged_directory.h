@@ -22,8 +22,10 @@ namespace srsplan::scenario {
  */
 class StagedDirectory {
  public:
+  /** `replace_option`: the caller's way to allow replacing (`--force`, Python's `force=True`), named by
+   *  the refusal of an existing target. */
   StagedDirectory(const std::string& target, bool replace, const std::vector<std::string>& inputs = {},
-                  const std::string& command_line = "");
+                  const std::string& command_line = "", const std::string& replace_option = "--force");
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;

@@ -1,12 +1,10 @@
-#include "app/run_inputs.h"
+#include "planner/scenario/run_inputs.h"
 
 #include "ik/package_path.h"
 #include "planner/simulation_spec.h"
 
-namespace srsplan::app {
+namespace srsplan::scenario {
 
-using scenario::Scenario;
-using scenario::ScenarioPlan;
 
 std::vector<std::string> RunInputs(const Scenario& s) {
   std::vector<std::string> inputs{s.file, s.robot.urdf};
@@ -37,4 +35,4 @@ std::vector<std::string> RunInputs(const ScenarioPlan& plan) {
   return inputs;
 }
 
-}  // namespace srsplan::app
+}  // namespace srsplan::scenario
