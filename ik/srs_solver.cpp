@@ -190,7 +190,7 @@ void SrsSolver::SolveOnBranch(const Eigen::Isometry3d& X_BT, double swivel_rad, 
   auto finish = [&]() {
     result->solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (!ValidateIkInput(model_, X_BT, theta_init, result)) {
+  if (!ValidateIkInput(model_, X_BT, theta_init, options, result)) {
     finish();
     return;
   }
