@@ -164,7 +164,7 @@ TEST(ConstrainedPlanner, EveryProjectionAndPlannerSolvesTheFreeCase) {
       }
     }
   }
-  EXPECT_EQ(solved + refused, static_cast<int>(AllProjections().size() * ConstrainedPlannerNames().size()));
+  EXPECT_EQ(solved + refused, static_cast<int>(AllProjections().size() * FeasibilityPlannerNames().size()));
   EXPECT_EQ(refused, 1);
 }
 
