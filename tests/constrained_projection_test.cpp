@@ -22,27 +22,9 @@ using srsplan::testing::IiwaDhForwardKinematics;
 using srsplan::testing::RandomJoints;
 using srsplan::testing::Reproducer;
 
-// The iiwa's shoulder P2, elbow P3 and wrist P4 from the DH chain written out in test_support (frames 2,
-// 3 and 5 of the standard DH parameters d = 0.36, 0, 0.42, 0, 0.40, 0, 0.126).
-struct ArmPoints {
-  Eigen::Vector3d shoulder, elbow, wrist;
-};
-ArmPoints DhArmPoints(const Eigen::VectorXd& q) {
-  const double d[7] = {0.36, 0.0, 0.42, 0.0, 0.40, 0.0, 0.126};
-  const double alpha[7] = {-M_PI / 2, M_PI / 2, M_PI / 2, -M_PI / 2, -M_PI / 2, M_PI / 2, 0.0};
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  ArmPoints p;
-  for (int i = 0; i < 5; ++i) {
-    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]), sa = std::sin(alpha[i]);
-    Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, 0.0, st, ct * ca, -ct * sa, 0.0, 0.0, sa, ca, d[i], 0.0, 0.0, 0.0, 1.0;
-    T = T * A;
-    if (i == 1) p.shoulder = T.block<3, 1>(0, 3);
-    if (i == 2) p.elbow = T.block<3, 1>(0, 3);
-    if (i == 4) p.wrist = T.block<3, 1>(0, 3);
-  }
-  return p;
-}
+// The iiwa's shoulder P2, elbow P3 and wrist P4 from the DH chain written out in test_support.
+using ArmPoints = srsplan::testing::IiwaArmPoints;
+ArmPoints DhArmPoints(const Eigen::VectorXd& q) { return srsplan::testing::IiwaDhArmPoints(q); }
 
 // The angle (rad) between the elbow's offsets from the shoulder-wrist axis of two configurations.
 double SwivelChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
