@@ -167,6 +167,110 @@ double Overlap(const FclSolid& a, const FclSolid& b, const Eigen::Vector3d& u) {
   return u.dot(pa - pb);
 }
 
+// Are d's witness points the closest pair of convex a and b? With n = (p_b - p_a) / |p_b - p_a|, the planes
+// through p_a and p_b normal to n must support a and b: min over b of n.x minus max over a of n.x is a lower
+// bound of the distance for every unit n, equal to it at the closest pair only. libccd's GJK (FCL 0.7) can stop
+// on a degenerate simplex with both points on the surfaces but not the closest (two boxes' faces parallel
+// to the line between their corners: 18.7 mm too far at 45 degrees, 60 mm at 90, tests/scene_collision_world_test.cpp).
+// Solids without a support function here (meshes) pass unchecked.
+bool SupportedAtWitnesses(const FclSolid& a, const FclSolid& b, const PairDistance& d, double tol) {
+  const Eigen::Vector3d gap = d.p_b - d.p_a;
+  const double length = gap.norm();
+  if (!(length > 0.0)) return true;
+  const Eigen::Vector3d n = gap / length;
+  Eigen::Vector3d sa, sb;
+  if (!Support(a, n, &sa) || !Support(b, -n, &sb)) return true;
+  return n.dot(sb - sa) >= length - tol;
+}
+
+// The closest pair of two convex solids apart, by Gilbert, Johnson and Keerthi's iteration on the Minkowski
+// difference C = a - b, with an exhaustive sub-algorithm: the point of the simplex (at most 4 points of C)
+// nearest the origin is the smallest of the affine minimisers of its faces that lie inside them, so
+// degenerate simplices (a corner exactly facing a face) cannot stop it early. Started from d's gap, at
+// most 64 iterations; true when the answer is consistent and supported at its witness points.
+bool RefineApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance* d) {
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
+  Eigen::Vector3d pa[4], pb[4], w[4];
+  int count = 0;
+  Eigen::Vector3d v = d->p_a - d->p_b;
+  double lambda[4] = {1.0, 0.0, 0.0, 0.0};
+  for (int iteration = 0; iteration < 64; ++iteration) {
+    Eigen::Vector3d sa, sb;
+    if (!Support(a, -v, &sa) || !Support(b, v, &sb)) return false;
+    const Eigen::Vector3d next = sa - sb;
+    // Stop when the new support point brings the origin no nearer (the lower bound |v| - v.w/|v| meets |v|).
+    if (count > 0 && v.squaredNorm() - v.dot(next) <= tol * v.norm()) break;
+    if (count == 4) return false;  // cannot happen for solids apart; refuse rather than guess
+    pa[count] = sa;
+    pb[count] = sb;
+    w[count] = next;
+    ++count;
+    // The nearest point of the simplex: every non-empty subset, its affine minimiser if inside it.
+    double best = std::numeric_limits<double>::infinity();
+    int best_mask = 0;
+    double best_lambda[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int mask = 1; mask < (1 << count); ++mask) {
+      int idx[4];
+      int k = 0;
+      for (int i = 0; i < count; ++i) {
+        if (mask & (1 << i)) idx[k++] = i;
+      }
+      Mat M(k + 1, k + 1);
+      Vec rhs(k + 1);
+      for (int i = 0; i < k; ++i) {
+        for (int j = 0; j < k; ++j) M(i, j) = w[idx[i]].dot(w[idx[j]]);
+        M(i, k) = 1.0;
+        M(k, i) = 1.0;
+        rhs[i] = 0.0;
+      }
+      M(k, k) = 0.0;
+      rhs[k] = 1.0;
+      const Eigen::FullPivLU<Mat> lu(M);
+      if (!lu.isInvertible()) continue;
+      const Vec x = lu.solve(rhs);
+      bool inside = true;
+      Eigen::Vector3d point = Eigen::Vector3d::Zero();
+      for (int i = 0; i < k; ++i) {
+        if (!(x[i] >= -1e-12)) inside = false;
+        point += x[i] * w[idx[i]];
+      }
+      if (!inside || !(point.squaredNorm() < best)) continue;
+      best = point.squaredNorm();
+      best_mask = mask;
+      for (int i = 0; i < 4; ++i) best_lambda[i] = 0.0;
+      for (int i = 0; i < k; ++i) best_lambda[idx[i]] = x[i];
+    }
+    if (best_mask == 0) return false;
+    // Keep the points that carry the nearest point.
+    int kept = 0;
+    for (int i = 0; i < count; ++i) {
+      if (!(best_mask & (1 << i))) continue;
+      pa[kept] = pa[i];
+      pb[kept] = pb[i];
+      w[kept] = w[i];
+      lambda[kept] = best_lambda[i];
+      ++kept;
+    }
+    count = kept;
+    v = Eigen::Vector3d::Zero();
+    for (int i = 0; i < count; ++i) v += lambda[i] * w[i];
+    if (!(v.norm() > tol)) return false;  // touching or overlapping: not an apart answer
+  }
+  if (count == 0) return false;
+  PairDistance out;
+  out.p_a = Eigen::Vector3d::Zero();
+  out.p_b = Eigen::Vector3d::Zero();
+  for (int i = 0; i < count; ++i) {
+    out.p_a += lambda[i] * pa[i];
+    out.p_b += lambda[i] * pb[i];
+  }
+  out.distance_m = (out.p_a - out.p_b).norm();
+  if (!Consistent(a, b, out, tol) || !SupportedAtWitnesses(a, b, out, tol)) return false;
+  *d = out;
+  return true;
+}
+
 // Face normals of a polytope solid as directions from a to b: a's outward normals, or b's inward ones.
 template <typename F>
 void ForEachFaceDirection(const FclSolid& s, double sign, F&& f) {
@@ -375,11 +479,20 @@ PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphas
   PairDistance first;
   RunDistance(a, b, np, fcl::GST_LIBCCD, &first);
   if (first.distance_m > 0.0) {
-    if (AcceptApart(a, b, tol, &first)) return first;
-    // "Apart" with points off the surfaces (e.g. GJK stopped by its iteration cap): ask FCL's own GJK.
+    const bool consistent = AcceptApart(a, b, tol, &first);
+    if (consistent && SupportedAtWitnesses(a, b, first, tol)) return first;
+    // "Apart" with points off the surfaces (e.g. GJK stopped by its iteration cap), or on them but not the
+    // closest pair: ask FCL's own GJK.
     ++*fallbacks;
     PairDistance second;
-    if (ApartQuery(a, b, np, fcl::GST_INDEP, tol, &second)) return second;
+    const bool second_consistent = ApartQuery(a, b, np, fcl::GST_INDEP, tol, &second);
+    if (second_consistent && SupportedAtWitnesses(a, b, second, tol)) return second;
+    if (consistent || second_consistent) {
+      // Both GJKs stopped short of the closest pair (a polytope corner exactly facing a face): refine the
+      // better answer by our own support-point descent.
+      PairDistance best = consistent && (!second_consistent || first.distance_m <= second.distance_m) ? first : second;
+      if (RefineApart(a, b, tol, &best)) return best;
+    }
   }
   if (!IsBvh(a) && !IsBvh(b)) return ConvexOverlap(a, b, np, fallbacks);
   if (IsBvh(a) && a.hull && !IsBvh(b)) {

@@ -246,7 +246,9 @@ TEST(CollisionWorld, SelfDistanceByHandAndTheMarginDecidesTheSelfCollision) {
   const RobotGeometry geometry = RobotGeometry::FromModel(probe);
   ASSERT_EQ(geometry.num_links(), 3);
   for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
-    for (const double q1 : {0.0, 0.3, 0.78, -2.0}) {
+    // pi/4 and pi/2 exactly: the outer cube's faces parallel to the line between the nearest corners, where
+    // libccd's GJK stopped on a degenerate simplex 18.7 mm and 60 mm too far with both points on the surfaces.
+    for (const double q1 : {0.0, 0.3, 0.78, M_PI / 4, M_PI / 2, -3 * M_PI / 4, -2.0}) {
       CollisionWorldOptions options = Options(model);
       options.self_collision.samples = 0;  // every pair but neighbours checked
       const CollisionWorld plain(probe, geometry, {}, options);
@@ -561,6 +563,7 @@ TEST(CollisionWorld, OneWorldServesTwoThreadsWithTheirOwnWorkspaces) {
   EXPECT_EQ(first, alone);
   EXPECT_EQ(second, alone);
 }
+
 
 }  // namespace
 }  // namespace srsplan

@@ -43,13 +43,24 @@ case "$what" in
       scenario) seeds=("$root/scenarios" "$root/tests/fuzz/corpus/scenario") ;;
       urdf) seeds=("$root/meshes/iiwa14/urdf" "$root/meshes/gripper_2f85/urdf" "$root/meshes/m6_bolt/urdf"
                    "$root/tests/fuzz/corpus/urdf") ;;
-      ik) seeds=("$root/tests/fuzz/corpus/ik"); extra=(-max_len=128) ;;
+      ik)
+        # One solver per input (the 129th byte picks it, tests/fuzz/ik_fuzzer.cpp): the seeds are the corpus's
+        # poses with each selector value 0-15 (every solver of a registry of up to 16), and the length stays 129 so that mutations keep picking one solver.
+        mkdir -p "$out/seeds129"
+        for f in "$root/tests/fuzz/corpus/ik"/*; do
+          for ((i = 0; i < 16; ++i)); do
+            { head -c 128 "$f"; printf "\\$(printf '%03o' "$i")"; } > "$out/seeds129/$(basename "$f")_$i"
+          done
+        done
+        seeds=("$out/seeds129"); extra=(-max_len=129 -len_control=0) ;;
       *) echo "fuzz.sh: unknown target '$target'" >&2; exit 2 ;;
     esac
-    # -max_total_time is a safety stop only (two days); the campaign ends after RUNS inputs.
+    # -max_total_time is a safety stop only (two days); the campaign ends after RUNS inputs. SRSPLAN_FUZZ_NICE
+    # (default 19) and SRSPLAN_FUZZ_TIMEOUT (libFuzzer's wall-clock hang limit, default 60 s; raise it to pause
+    # a campaign with SIGSTOP without a false hang) adjust the run.
     # -report_slow_units=1 lists inputs over 1 s of wall time (on a loaded machine mostly waits for a core).
     ASAN_OPTIONS="detect_leaks=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" SRSPLAN_FUZZ_SLOW_S=1 \
-      nice -n 19 "$exe" -runs="$runs" -seed=1 -timeout=60 -report_slow_units=1 -rss_limit_mb=4096 \
+      nice -n "${SRSPLAN_FUZZ_NICE:-19}" "$exe" -runs="$runs" -seed=1 -timeout="${SRSPLAN_FUZZ_TIMEOUT:-60}" -report_slow_units=1 -rss_limit_mb=4096 \
       -max_total_time=172800 -print_final_stats=1 -artifact_prefix="$out/" "${extra[@]}" \
       "$out/corpus" "${seeds[@]}" "$root/tests/fuzz/regressions/$target" > "$build/campaign_$target.log" 2>&1
     ;;

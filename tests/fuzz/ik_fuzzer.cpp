@@ -6,8 +6,12 @@
 // criterion (IkStatus::kSolved), which is per twist component and, in KDL's rotation test, blind below
 // about 1e-6: their answers can miss the tolerance, which the strict check of `bench ik` and `run` counts.
 // Layout: position (m) x, y, z; quaternion w, x, y, z (normalised when its norm is finite and non-zero,
-// else used as it is); seed q1..q7 (rad); position tolerance (m); rotation tolerance (rad). Each solver runs
-// with a small iteration cap (and TRAC-IK with a short budget) so that no input takes long.
+// else used as it is); seed q1..q7 (rad); position tolerance (m); rotation tolerance (rad); missing bytes are
+// zero. An input of exactly 16 doubles (the seed corpus and the regressions) runs on every registered solver;
+// any other runs on one, so that a campaign spends its inputs on mutations rather than on nine solvers per
+// pose: the one picked by a 129th byte, or by the length of a shorter input (modulo the number of solvers, in
+// registry order; tools/fuzz.sh gives the campaign 129-byte seeds and -max_len=129 -len_control=0). Each
+// solver runs with a small iteration cap (and TRAC-IK with a short budget) so that no input takes long.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -75,7 +79,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.timeout_s = 0.005;
   const srsplan::RobotModel& model = srsplan::testing::Iiwa();
   srsplan::IkResult result;
-  for (std::size_t i = 0; i < all.solvers.size(); ++i) {
+  std::size_t first = 0;
+  std::size_t end = all.solvers.size();
+  if (size != sizeof v) {
+    first = (size > sizeof v ? data[sizeof v] : size) % all.solvers.size();
+    end = first + 1;
+  }
+  for (std::size_t i = first; i < end; ++i) {
     const srsplan::IkSolver& solver = *all.solvers[i];
     solver.Solve(X, seed, options, *all.workspaces[i], &result);
     const std::string who = solver.name() + " on " + Describe(v);
