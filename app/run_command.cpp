@@ -111,16 +111,18 @@ void PrintSimulationTable(const planner::RunResults& results) {
   bool any = false;
   for (const auto& o : results.solvers) any = any || o.simulation.has_value();
   if (!any) return;
-  std::printf("  physics (Bullet): bolt depth against commanded, slip, penetration, tracking, contacts, speed:\n");
-  std::printf("  %-16s %-10s %9s %9s %10s %9s %10s %9s %8s %9s\n", "solver", "status", "depth_mm", "cmd_mm", "slip_deg",
-              "pen_mm", "track_rad", "contacts", "us/step", "x_realtime");
+  std::printf(
+      "  physics (Bullet): bolt depth against commanded, slip, penetration, seating, grip, pad overload, tracking, "
+      "contacts, speed:\n");
+  std::printf("  %-16s %-10s %9s %9s %10s %9s %6s %7s %8s %10s %9s %8s %9s\n", "solver", "status", "depth_mm", "cmd_mm",
+              "slip_deg", "pen_mm", "seated", "grip_N", "over_N", "track_rad", "contacts", "us/step", "x_realtime");
   for (const auto& o : results.solvers) {
     if (!o.simulation) continue;
     const planner::ScrewSimulationResult& r = *o.simulation;
-    std::printf("  %-16s %-10s %9.4f %9.4f %10.3f %9.4f %10.2e %9zu %8.1f %9.2f\n", o.label.c_str(),
+    std::printf("  %-16s %-10s %9.4f %9.4f %10.3f %9.4f %6s %7.2f %8.2f %10.2e %9zu %8.1f %9.2f\n", o.label.c_str(),
                 planner::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m, r.max_slip_deg_per_stroke,
-                1e3 * r.max_penetration_m, r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step,
-                r.real_time_factor);
+                1e3 * r.max_penetration_m, r.seated ? "yes" : "no", r.max_grip_force_n, r.max_pad_overload_n,
+                r.max_tracking_error_rad, r.robot_scene_contacts.size(), r.us_per_step, r.real_time_factor);
     for (const auto& c : r.robot_scene_contacts) {
       std::printf("  %-16s   contact %s / %s from %.3f to %.3f s, depth %.4f mm, force %.1f N\n", "", c.robot_link.c_str(),
                   c.obstacle.c_str(), c.begin_s, c.end_s, 1e3 * c.max_depth_m, c.max_force_n);

@@ -45,16 +45,17 @@ double ThreadCpuSeconds() {
 }
 
 void PrintHeader() {
-  std::printf("%-36s %-22s %9s %9s %6s %9s %9s %7s %8s %9s %8s %8s %8s\n", "solver / constraint solver", "status",
-              "depth_mm", "cmd_mm", "depth%", "slip_deg", "pen_mm", "seated", "grip_N", "contacts", "fallback", "us/step",
-              "x_real");
+  std::printf("%-36s %-22s %9s %9s %6s %9s %9s %7s %8s %8s %8s %9s %8s %8s %8s\n", "solver / constraint solver",
+              "status", "depth_mm", "cmd_mm", "depth%", "slip_deg", "pen_mm", "seated", "grip_N", "pad_N", "over_N",
+              "contacts", "fallback", "us/step", "x_real");
 }
 
 void Print(const std::string& label, const planner::ScrewSimulationResult& r) {
-  std::printf("%-36s %-22s %9.4f %9.4f %6.1f %9.3f %9.4f %7s %8.2f %9zu %8d %8.1f %8.2f\n", label.c_str(),
+  std::printf("%-36s %-22s %9.4f %9.4f %6.1f %9.3f %9.4f %7s %8.2f %8.2f %8.2f %9zu %8d %8.1f %8.2f\n", label.c_str(),
               planner::to_string(r.status), 1e3 * r.depth_m, 1e3 * r.commanded_depth_m,
               r.commanded_depth_m > 0 ? 100.0 * r.depth_m / r.commanded_depth_m : 0.0, r.max_slip_deg_per_stroke,
-              1e3 * r.max_penetration_m, r.seated ? "yes" : "no", r.max_grip_force_n, r.robot_scene_contacts.size(),
+              1e3 * r.max_penetration_m, r.seated ? "yes" : "no", r.max_grip_force_n, r.max_pad_force_n,
+              r.max_pad_overload_n, r.robot_scene_contacts.size(),
               r.mlcp_fallbacks, r.us_per_step, r.real_time_factor);
   if (!r.message.empty()) std::printf("    %s\n", r.message.c_str());
   for (const auto& c : r.robot_scene_contacts) {

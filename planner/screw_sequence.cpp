@@ -209,6 +209,7 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
   Eigen::VectorXd q_ref(n), qd_ref(n);
   double wall = 0.0, cpu = 0.0;
   double grip_sum = 0.0;
+  double pad_sum = 0.0;
   int grip_count = 0;
   int k = 0;
   for (std::size_t si = 0; si < sequence.size() && result.status == ScrewSimulationStatus::kOk; ++si) {
@@ -237,7 +238,7 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
       // The events that end a hold.
       if (sg.kind == Segment::Kind::kWaitGrip) {
         const bool pressing = contacts.pad_gap_m[0] <= kPadTouchTolerance_m && contacts.pad_gap_m[1] <= kPadTouchTolerance_m &&
-                              contacts.grip_force_n >= kGripEstablishedFraction * grip_n;
+                              0.5 * (contacts.pad_force_n[0] + contacts.pad_force_n[1]) >= kGripEstablishedFraction * grip_n;
         in_a_row = pressing ? in_a_row + 1 : 0;
         done = in_a_row >= kGripHoldSteps;
       } else if (sg.kind == Segment::Kind::kWaitOpen) {
@@ -303,6 +304,7 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
       result.max_penetration_m = std::max(result.max_penetration_m, contacts.max_penetration_m);
       result.max_contact_force_n = std::max(result.max_contact_force_n, contacts.max_contact_force_n);
       grip_sum += contacts.grip_force_n;
+      pad_sum += std::max(contacts.pad_force_n[0], contacts.pad_force_n[1]);
       ++grip_count;
 
       for (const auto& c : contacts.robot_scene) {
@@ -330,11 +332,15 @@ ScrewSimulationResult SimulateScrewTask(const ScrewSimulationInput& input) {
         sample.slip_deg = slip_deg;
         sample.tracking_error_rad = tracking;
         sample.grip_force_n = grip_sum / std::max(1, grip_count);
+        sample.pad_force_n = pad_sum / std::max(1, grip_count);
         sample.finger_m = world.finger_position_m();
         sample.bolt_state = state;
         result.max_grip_force_n = std::max(result.max_grip_force_n, sample.grip_force_n);
+        result.max_pad_force_n = std::max(result.max_pad_force_n, sample.pad_force_n);
+        result.max_pad_overload_n = std::max(result.max_pad_overload_n, sample.pad_force_n - grip_n);
         result.samples.push_back(sample);
         grip_sum = 0.0;
+        pad_sum = 0.0;
         grip_count = 0;
       }
     }

@@ -80,8 +80,12 @@ struct ScrewSample {
   /** Gripper roll minus bolt roll since the stroke began (deg); 0 outside strokes. */
   double slip_deg{0.0};
   double tracking_error_rad{0.0};
-  /** The pads' mean normal force on the bolt over the sample's steps (N). */
+  /** The grip: the force of the fingers' motors (physics::StepContacts::grip_force_n), the mean over
+   *  the sample's steps (N; at most the grip force commanded). */
   double grip_force_n{0.0};
+  /** The larger pad's normal force on the bolt, the mean over the sample's steps (N): the grip plus
+   *  whatever the arm or a finger's joint adds. */
+  double pad_force_n{0.0};
   double finger_m{0.0};
   BoltState bolt_state{BoltState::kThreaded};
 };
@@ -122,8 +126,14 @@ struct ScrewSimulationResult {
   double max_slip_deg_per_stroke{0.0};
   double max_penetration_m{0.0};
   double max_contact_force_n{0.0};
-  /** Largest sample of the pads' mean normal force (N; a mean over sample_every_steps steps). */
+  /** Largest sample of the grip, the fingers' motor force (N; a mean over sample_every_steps steps;
+   *  at most the grip force commanded). */
   double max_grip_force_n{0.0};
+  /** Largest sample of the larger pad's normal force (N; a mean over sample_every_steps steps). */
+  double max_pad_force_n{0.0};
+  /** How far max_pad_force_n exceeds the grip force commanded (N, >= 0): a load on a pad from outside
+   *  the gripper's drive (physics::StepContacts::pad_overload_n), reported apart from the grip. */
+  double max_pad_overload_n{0.0};
   double max_tracking_error_rad{0.0};
   /** The head reached the plate (first time, s; < 0 when it did not), and how far the bolt turned
    *  while seated (deg: tightening beyond the seat needs the seating torque). */

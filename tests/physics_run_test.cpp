@@ -52,7 +52,7 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
   const std::string csv = ReadText(a / "simulation_srs.csv");
   EXPECT_EQ(csv.rfind("time_s,phase,stroke,depth_m", 0), 0u);
   const std::string row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n') - 1);
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 9) << row;  // ... finger_m, bolt_state
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 10) << row;  // ... pad_force_n, finger_m, bolt_state
   EXPECT_EQ(row.substr(row.rfind(',') + 1), "threaded") << row;
   EXPECT_EQ(row.rfind("0.01,approach,0,", 0), 0u) << row;
   // Determinism: the same scenario gives the same bits (single-threaded, fixed step).
@@ -65,7 +65,7 @@ TEST(PhysicsRun, NearThePillarTheKdlElbowHitsItAndTheSrsArmStaysClear) {
   ScopedTempDir tmp("physics_run");
   const fs::path out = tmp / "out";
   const auto r = RunSrsplan(tmp.path(), "run '" + Scenario("screw_near_pillar_sim.yaml") + "' --out '" + out.string() +
-                                            "' --solvers kdl,srs --set outputs.plots=false");
+                                            "' --solvers kdl,tracik_distance,srs --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
   const auto m = Metrics(out);
@@ -77,6 +77,15 @@ TEST(PhysicsRun, NearThePillarTheKdlElbowHitsItAndTheSrsArmStaysClear) {
     EXPECT_GE(c.at("end_s").get<double>(), c.at("begin_s").get<double>());
   }
   EXPECT_EQ(kdl.front().at("link"), "iiwa_link_3");
+  // Whatever an arm does to the bolt (TRAC-IK's jumping joints knock the head against the pads), the
+  // grip reported is the fingers' drive, at most the 40 N of their motors; what the pads feel beyond it
+  // is reported as the pads' overload.
+  for (const char* label : {"kdl", "tracik_distance", "srs"}) {
+    const auto& sim = m.at("simulation").at(label);
+    EXPECT_LE(sim.at("max_grip_force_n").get<double>(), 40.0 * (1.0 + 1e-12)) << label;
+    const double pad = sim.at("max_pad_force_n").get<double>();
+    EXPECT_NEAR(sim.at("max_pad_overload_n").get<double>(), std::max(0.0, pad - 40.0), 1e-9) << label;
+  }
 }
 
 TEST(PhysicsRun, BadSimulateInputFailsNamingTheFieldAndLeavesNothingBehind) {

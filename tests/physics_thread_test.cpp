@@ -71,6 +71,7 @@ struct Bench {
   double seating_nm{10.0};
   double pitch_m{0.001};
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  bool free_bolt{false};
 };
 
 std::unique_ptr<PhysicsWorld> BuildAtStart(const Bench& s) {
@@ -88,6 +89,7 @@ std::unique_ptr<PhysicsWorld> BuildAtStart(const Bench& s) {
   b.pitch_m = s.pitch_m;
   b.friction_torque_nm = s.thread_nm;
   b.seating_torque_nm = s.seating_nm;
+  b.free = s.free_bolt;
   const Eigen::Isometry3d X_TC = g.part.links[static_cast<std::size_t>(g.part.LinkIndex(g.tcp_link))].X_PL;
   b.X_WH = HoleFrameUnderTool(b.part, ForwardKinematics(Iiwa(), Start()) * X_TC);
   spec.bolt = b;
@@ -334,6 +336,52 @@ TEST(PhysicsThread, GravityOnOrOffChangesNoContactFigure) {
   EXPECT_NEAR(ra.max_penetration_m, rb.max_penetration_m, 2e-6);
   EXPECT_NEAR(ra.mean_grip_n, rb.mean_grip_n, 0.1);
   EXPECT_NEAR(ra.advance_m, rb.advance_m, 1e-6);
+}
+
+// The grip is the fingers' drive; a load on a pad from outside it is not grip. The fingers are one
+// linkage (the second mimics the first), each closed by F: a free bolt pushed sideways by P into the
+// first finger's pad is held while P < 2F, with pad forces F + P/2 and F - P/2 (the linkage's two
+// equations: the pads' sum is 2F, their difference P); for P > 2F the drive yields, the linkage opens
+// and the far pad lifts off. The reported grip is F in both, never more.
+TEST(PhysicsThread, ABoltPushedIntoAPadLoadsItBeyondTheGripAndTheFingersYieldAboveTwiceTheGrip) {
+  for (const double push_in_grips : {1.0, 3.0}) {
+    Bench bench;
+    bench.free_bolt = true;
+    bench.gravity.setZero();
+    auto w = BuildAtStart(bench);
+    ASSERT_TRUE(w);
+    Hold(*w, GripperCommand::kClose, 300);
+    const double F = bench.grip_n, P = push_in_grips * F;
+    // Finger 0 closes along the tool's +x: pushing the bolt along -x presses it into finger 0's pad.
+    const Eigen::Vector3d push = -P * w->ToolFrame().linear().col(0);
+    const double finger0 = w->finger_position_m();
+    double pad0 = 0.0, pad1 = 0.0, overload = 0.0, max_grip = 0.0;
+    const int steps = 400, averaged = 100;
+    for (int i = 1; i <= steps; ++i) {
+      w->ApplyFreeBoltForce(push);
+      w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+      const StepContacts c = w->Step();
+      max_grip = std::max(max_grip, c.grip_force_n);
+      if (i > steps - averaged) {
+        pad0 += c.pad_force_n[0] / averaged;
+        pad1 += c.pad_force_n[1] / averaged;
+        overload += c.pad_overload_n / averaged;
+      }
+    }
+    SCOPED_TRACE("push " + std::to_string(P) + " N, grip " + std::to_string(F) + " N");
+    EXPECT_LE(max_grip, F);
+    if (P < 2.0 * F) {
+      EXPECT_NEAR(pad0, F + P / 2.0, 0.05 * F);
+      EXPECT_NEAR(pad1, F - P / 2.0, 0.05 * F);
+      EXPECT_NEAR(overload, P / 2.0, 0.05 * F);
+      EXPECT_NEAR(w->finger_position_m(), finger0, 5e-5);
+    } else {
+      // The linkage opens (by up to the 1 mm between the shank and the plate's opening) and the far pad
+      // is clear of the head.
+      EXPECT_LT(w->finger_position_m(), finger0 - 5e-4);
+      EXPECT_EQ(pad1, 0.0);
+    }
+  }
 }
 
 }  // namespace

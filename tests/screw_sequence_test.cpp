@@ -131,7 +131,7 @@ TEST(ScrewSequence, TheGripperOpensFullyBeforeEveryResetAndTheResetLeavesTheBolt
     if (!in_reset) {
       // The reset begins with the fingers at their open position and no pad on the head.
       EXPECT_NEAR(s.finger_m, *input.world.gripper->open_position_m, 2 * kFingerOpenTolerance_m);
-      EXPECT_EQ(s.grip_force_n, 0.0);
+      EXPECT_EQ(s.pad_force_n, 0.0);
       depth_at_reset = s.depth_m;
       in_reset = true;
     }
@@ -217,9 +217,9 @@ TEST(ScrewSequence, TheReportedGripNeverExceedsTheMotorBound) {
           << r.message;
     }
     ASSERT_GE(r.stroke_start_s.size(), 1u);
-    // A sample is the mean over 10 steps; the fingers' own momentum (a tenth of the motor's impulse
-    // per step at touch) bounds what it can add: 1 %.
-    EXPECT_LE(r.max_grip_force_n, 1.01 * grip) << "grip " << grip << " N";
+    // The grip is the fingers' drive, bounded by the motor's force (a mean over a sample's steps: up
+    // to rounding).
+    EXPECT_LE(r.max_grip_force_n, grip * (1.0 + 1e-12)) << "grip " << grip << " N";
     EXPECT_GE(r.max_grip_force_n, kGripEstablishedFraction * grip);
   }
 }

@@ -159,7 +159,7 @@ std::string PlotScript(const PlotSpec& spec) {
     body << Prelude() << "t_end = 0\n";
     for (std::size_t i = 0; i < spec.labels.size(); ++i) {
       body << "stats " << Quoted("simulation_" + spec.labels[i] + ".csv")
-           << " skip 1 using 1 nooutput\nt_end = (STATS_max > t_end) ? STATS_max : t_end\n";
+           << " skip 1 using " << SimulationColumns::kTime << " nooutput\nt_end = (STATS_max > t_end) ? STATS_max : t_end\n";
     }
     body << "set xrange [0:t_end]\nset lmargin at screen 0.08\nset rmargin at screen 0.78\n"
          << "possible(s) = (s eq 'threaded' || s eq 'seated')\n"
@@ -167,16 +167,20 @@ std::string PlotScript(const PlotSpec& spec) {
          << " noenhanced\nset xlabel 'time (s)'\nset ylabel 'depth (mm)'\nplot ";
     for (std::size_t i = 0; i < spec.labels.size(); ++i) {
       const std::string csv = Quoted("simulation_" + spec.labels[i] + ".csv");
-      body << (i ? ", \\\n     " : "") << csv << " skip 1 using 1:(possible(strcol(10)) ? $4*1e3 : NaN) with lines lw 1.5 lc "
-           << i + 1 << " title " << Quoted(spec.labels[i]) << ", \\\n     " << csv
-           << " skip 1 using 1:($5*1e3) with lines dt 2 lc " << i + 1 << " title " << Quoted(spec.labels[i] + " commanded")
-           << ", \\\n     " << csv << " skip 1 using 1:(possible(strcol(10)) ? NaN : 0) with points pt 2 ps 1.2 lc " << i + 1
+      const std::string t = std::to_string(SimulationColumns::kTime) + ":";
+      const std::string state = "possible(strcol(" + std::to_string(SimulationColumns::kBoltState) + "))";
+      body << (i ? ", \\\n     " : "") << csv << " skip 1 using " << t << "(" << state << " ? $"
+           << SimulationColumns::kDepth << "*1e3 : NaN) with lines lw 1.5 lc " << i + 1 << " title " << Quoted(spec.labels[i])
+           << ", \\\n     " << csv << " skip 1 using " << t << "($" << SimulationColumns::kCommandedDepth
+           << "*1e3) with lines dt 2 lc " << i + 1 << " title " << Quoted(spec.labels[i] + " commanded") << ", \\\n     "
+           << csv << " skip 1 using " << t << "(" << state << " ? NaN : 0) with points pt 2 ps 1.2 lc " << i + 1
            << " title " << Quoted(spec.labels[i] + ": impossible state (off helix or past seat)");
     }
     body << "\nset ylabel 'slip in the stroke (deg)'\nplot ";
     for (std::size_t i = 0; i < spec.labels.size(); ++i) {
       body << (i ? ", \\\n     " : "") << Quoted("simulation_" + spec.labels[i] + ".csv")
-           << " skip 1 using 1:6 with lines lw 1.5 lc " << i + 1 << " title " << Quoted(spec.labels[i]);
+           << " skip 1 using " << SimulationColumns::kTime << ":" << SimulationColumns::kSlip << " with lines lw 1.5 lc "
+           << i + 1 << " title " << Quoted(spec.labels[i]);
     }
     body << "\nunset multiplot\n";
     Figure(gp, "simulation", body.str());

@@ -353,13 +353,13 @@ std::string SceneSideViewCsv(const planner::SceneSpec& scene) { return SceneOutl
 
 std::string SimulationCsv(const planner::ScrewSimulationResult& result) {
   std::string out =
-      "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,finger_m,bolt_state\n";
+      "time_s,phase,stroke,depth_m,commanded_depth_m,slip_deg,tracking_error_rad,grip_force_n,pad_force_n,finger_m,bolt_state\n";
   for (const auto& sample : result.samples) {
     char time[40];
     std::snprintf(time, sizeof time, "%.17g", sample.time_s);
     out += std::string(time) + "," + planner::to_string(sample.phase) + "," + std::to_string(sample.stroke);
     for (double v : {sample.depth_m, sample.commanded_depth_m, sample.slip_deg, sample.tracking_error_rad,
-                     sample.grip_force_n, sample.finger_m}) {
+                     sample.grip_force_n, sample.pad_force_n, sample.finger_m}) {
       Append(&out, v);  // ",value"
     }
     out += std::string(",") + planner::to_string(sample.bolt_state) + "\n";
@@ -387,6 +387,8 @@ nlohmann::json SimulationJson(const planner::ScrewSimulationResult& r) {
   j["max_penetration_m"] = r.max_penetration_m;
   j["max_contact_force_n"] = r.max_contact_force_n;
   j["max_grip_force_n"] = r.max_grip_force_n;
+  j["max_pad_force_n"] = r.max_pad_force_n;
+  j["max_pad_overload_n"] = r.max_pad_overload_n;
   j["max_tracking_error_rad"] = r.max_tracking_error_rad;
   j["seated"] = r.seated;
   j["seated_at_s"] = r.seated_at_s;

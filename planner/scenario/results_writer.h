@@ -96,14 +96,25 @@ std::string SceneTopViewCsv(const planner::SceneSpec& scene);
 /** scene_sideview.csv (plans): the same seen from the side (x_m, z_m). */
 std::string SceneSideViewCsv(const planner::SceneSpec& scene);
 
+/** Columns (1-based, gnuplot's numbering) of simulation_<label>.csv that the plots read. */
+struct SimulationColumns {
+  static constexpr int kTime = 1;
+  static constexpr int kDepth = 4;
+  static constexpr int kCommandedDepth = 5;
+  static constexpr int kSlip = 6;
+  static constexpr int kBoltState = 11;
+};
+
 /** simulation_<label>.csv: the physics run's time series, one row per sample: `time_s, phase, stroke,
- *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, finger_m, bolt_state`
- *  (threaded, seated, or off_helix / past_seat: states the thread forbids, whose depth is not a depth). */
+ *  depth_m, commanded_depth_m, slip_deg, tracking_error_rad, grip_force_n, pad_force_n, finger_m,
+ *  bolt_state` (grip_force_n: the fingers' motor force; pad_force_n: the larger pad's normal force;
+ *  bolt_state: threaded, seated, or off_helix / past_seat: states the thread forbids, whose depth is not
+ *  a depth). */
 std::string SimulationCsv(const planner::ScrewSimulationResult& result);
 
 /** The per-solver object of metrics.json's `simulation` section: depth_m, commanded_depth_m,
  *  max_slip_deg_per_stroke, slip_deg_per_stroke, max_penetration_m, max_contact_force_n, max_grip_force_n,
- *  max_tracking_error_rad, robot_scene_contacts (a list of {link, obstacle, begin_s, end_s, max_depth_m,
+ *  max_pad_force_n, max_pad_overload_n, max_tracking_error_rad, robot_scene_contacts (a list of {link, obstacle, begin_s, end_s, max_depth_m,
  *  max_force_n}), real_time_factor (simulated over CPU time), wall_real_time_factor, us_per_step, steps,
  *  simulated_s, mlcp_fallbacks, status and message. */
 nlohmann::json SimulationJson(const planner::ScrewSimulationResult& result);

@@ -258,6 +258,8 @@ struct PhysicsWorld::Impl {
   double finger_mass{0.0};
   // Whether each finger's pad pressed on the bolt on the last step.
   std::array<bool, 2> pad_touching{false, false};
+  // Whether each finger pressed with the grip force itself (not its velocity motor) on this step.
+  std::array<bool, 2> finger_force_control{false, false};
   // Finger position where the pads touch a centred bolt head (the closed limit without a bolt).
   double finger_touch{0.0};
   double finger_lower{0.0};
@@ -280,6 +282,10 @@ struct PhysicsWorld::Impl {
   bool seated{false};
   double pending_bolt_torque{0.0};
   double pending_bolt_force{0.0};
+  Eigen::Vector3d pending_free_bolt_force{Eigen::Vector3d::Zero()};
+  // Centre of the bolt's head (its widest cylinder) in the bolt link frame.
+  Eigen::Vector3d bolt_head_B{Eigen::Vector3d::Zero()};
+  Eigen::Isometry3d BoltFrameNow() const { return ToBase(bolt->getBaseWorldTransform()) * bolt_X_JC[1].inverse(); }
   double time{0.0};
 
   ~Impl() {
@@ -562,6 +568,7 @@ std::string PhysicsWorld::Impl::BuildFreeBolt() {
   bolt = std::make_unique<btMultiBody>(0, pt.mass, ToBt(pt.moments), false, false);
   bolt_X_JC = {Eigen::Isometry3d::Identity(), pt.X_JC};
   bolt_X_WB0 = mount.X_WH * part.links[1].X_PL * turn.X_PL;
+  WidestCylinderDiameter(turn, &bolt_head_B);
   bolt->setBaseWorldTransform(ToS(bolt_X_WB0 * pt.X_JC));
   bolt->finalizeMultiDof();
   world->addMultiBody(bolt.get());
@@ -959,6 +966,8 @@ double PhysicsWorld::bolt_turn_rad() const {
 void PhysicsWorld::ApplyBoltTorque(double torque_nm) { impl_->pending_bolt_torque += torque_nm; }
 void PhysicsWorld::ApplyBoltForce(double force_n) { impl_->pending_bolt_force += force_n; }
 
+void PhysicsWorld::ApplyFreeBoltForce(const Eigen::Vector3d& force_n) { impl_->pending_free_bolt_force += force_n; }
+
 void PhysicsWorld::ResetBolt(double turn_rad) {
   Impl& w = *impl_;
   if (!w.bolt || bolt_is_free()) return;
@@ -998,7 +1007,8 @@ StepContacts PhysicsWorld::Step() {
       const std::size_t ks = static_cast<std::size_t>(k);
       const int link = w.finger_links[ks];
       const double q = w.robot->getJointPos(link);
-      if (close && w.pad_touching[ks]) {
+      w.finger_force_control[ks] = close && w.pad_touching[ks];
+      if (w.finger_force_control[ks]) {
         w.finger_motors[ks]->setMaxAppliedImpulse(0.0);
         w.robot->addJointTorque(link, grip);
         continue;
@@ -1012,12 +1022,16 @@ StepContacts PhysicsWorld::Step() {
   if (w.bolt && bolt_is_free()) {
     const Eigen::Vector3d z = w.spec.bolt->X_WH.linear().col(2);
     w.bolt->addBaseTorque(w.DirToS(z * w.pending_bolt_torque));
-    w.bolt->addBaseForce(w.DirToS(z * w.pending_bolt_force));
+    w.bolt->addBaseForce(w.DirToS(z * w.pending_bolt_force + w.pending_free_bolt_force));
+    // The side force acts at the head's centre, the grip point (its moment about the centre of mass).
+    const Eigen::Vector3d r = w.BoltFrameNow().linear() * (w.bolt_head_B - w.bolt_X_JC[1].translation());
+    w.bolt->addBaseTorque(w.DirToS(r.cross(w.pending_free_bolt_force)));
   } else if (w.bolt) {
     w.PrepareBolt(dt);
   }
   w.pending_bolt_torque = 0.0;
   w.pending_bolt_force = 0.0;
+  w.pending_free_bolt_force.setZero();
   {
     btDispatcher* d = w.world->getDispatcher();
     for (int m = 0; m < d->getNumManifolds(); ++m) {
@@ -1042,18 +1056,31 @@ StepContacts PhysicsWorld::Step() {
     double depth = 0.0;
     double impulse_sum = 0.0;
     double nearest = kFarGap_m;
+    // The impulse the contact points apply to body 0 (Bullet applies the normal and friction impulses
+    // to body 0 along the normal on body 1 and the friction directions, and their opposite to body 1).
+    btVector3 impulse_on_0(0, 0, 0);
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
       nearest = std::min(nearest, std::max(0.0, static_cast<double>(point.getDistance())));
       if (point.getDistance() >= 0.0 && point.getAppliedImpulse() <= 0.0) continue;
       depth = std::max(depth, -point.getDistance());
       impulse_sum += point.getAppliedImpulse();
+      impulse_on_0 += point.m_normalWorldOnB * point.getAppliedImpulse() +
+                      point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                      point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
       out.max_contact_force_n = std::max(out.max_contact_force_n, point.getAppliedImpulse() / dt);
     }
+    const bool finger_is_0 = a->category == Category::kFinger;
     out.max_penetration_m = std::max(out.max_penetration_m, depth);
     if (b->category == Category::kFinger || b->category == Category::kObstacle) std::swap(a, b);
     if (a->category == Category::kFinger && b->category == Category::kBolt && a->finger >= 0) {
-      out.pad_force_n[static_cast<std::size_t>(a->finger)] += impulse_sum / dt;
+      const std::size_t fk = static_cast<std::size_t>(a->finger);
+      out.pad_force_n[fk] += impulse_sum / dt;
+      // The finger's closing direction: its prismatic joint's axis (q grows closing).
+      const int link = w.finger_links[fk];
+      const btVector3 closing = w.robot->localDirToWorld(link, w.robot->getLink(link).getAxisBottom(0));
+      const btVector3 on_finger = finger_is_0 ? impulse_on_0 : -impulse_on_0;
+      out.pad_axial_force_n[fk] += -on_finger.dot(closing) / dt;
       double& gap = out.pad_gap_m[static_cast<std::size_t>(a->finger)];
       gap = std::min(gap, impulse_sum > 0.0 ? 0.0 : nearest);
     }
@@ -1067,7 +1094,15 @@ StepContacts PhysicsWorld::Step() {
       }
     }
   }
-  out.grip_force_n = 0.5 * (out.pad_force_n[0] + out.pad_force_n[1]);
+  if (w.finger_links[0] >= 0) {
+    const double grip = w.spec.gripper->grip_force_n;
+    double motors = 0.0;
+    for (std::size_t k = 0; k < 2; ++k) {
+      motors += w.finger_force_control[k] ? grip : std::abs(w.finger_motors[k]->getAppliedImpulse(0)) / dt;
+    }
+    out.grip_force_n = 0.5 * motors;
+    out.pad_overload_n = std::max(0.0, std::max(out.pad_force_n[0], out.pad_force_n[1]) - grip);
+  }
   for (std::size_t k = 0; k < 2; ++k) w.pad_touching[k] = out.pad_force_n[k] > 0.0;
   return out;
 }

@@ -166,8 +166,17 @@ struct StepContacts {
   double max_contact_force_n{0.0};
   /** Normal force of each finger's pad on the bolt (N; the first finger, then its mimic). */
   std::array<double, 2> pad_force_n{0.0, 0.0};
-  /** The pads' mean normal force on the bolt: half the sum over both fingers' contacts with it (N). */
+  /** The bolt's contact force on each finger along the finger's joint axis, positive opening it (N):
+   *  the part of the pad's load that the finger's drive has to hold; the rest is taken by the joint. */
+  std::array<double, 2> pad_axial_force_n{0.0, 0.0};
+  /** The grip: the force the fingers' motors apply, the mean of the two (N). At most
+   *  GripperMount::grip_force_n by construction: that force itself while a pad presses on the bolt,
+   *  the velocity motor's impulse / time step while the fingers move. */
   double grip_force_n{0.0};
+  /** How far the larger pad's normal force exceeds the grip (N, >= 0): a load from outside the
+   *  gripper's drive (the arm pushing the bolt into a finger, a finger held at its joint limit, a pad's
+   *  edge or a finger's side pressed on the head), reported apart from the grip. */
+  double pad_overload_n{0.0};
   /** Gap between each finger and the bolt (m): 0 when touching, the nearest point's distance when
    *  within Bullet's contact threshold (a few tenths of a millimetre), infinity when farther. */
   std::array<double, 2> pad_gap_m{kFarGap_m, kFarGap_m};
@@ -233,6 +242,9 @@ class PhysicsWorld {
   void ApplyBoltTorque(double torque_nm);
   /** Adds a force along the hole axis (+ out of the hole) to the bolt for the next step only (N). */
   void ApplyBoltForce(double force_n);
+  /** Adds a force (robot base frame, N) at the centre of a free bolt's head for the next step only (tests:
+   *  a known load pushing the bolt into a pad); no effect on a threaded bolt. */
+  void ApplyFreeBoltForce(const Eigen::Vector3d& force_n);
   /** Puts the threaded bolt at this turn (rad) on its helix (the slide follows; at rest). */
   void ResetBolt(double turn_rad);
   /** Slide of the seat: the head's bearing face on the plate (m, the slide's lower limit). */
