@@ -98,6 +98,55 @@ std::vector<Curve> ReadTable(const std::string& text) {
   return curves;
 }
 
+// Splits a CSV line at its commas.
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) out.push_back(field);
+  return out;
+}
+
+TEST(SimulationPlot, TheCsvColumnsTheFigureReadsHoldTheirNamedValues) {
+  planner::ScrewSimulationResult r;
+  planner::ScrewSample s;
+  s.time_s = 0.5;
+  s.depth_m = 0.001;
+  s.commanded_depth_m = 0.002;
+  s.slip_deg = 3.0;
+  s.grip_force_n = 40.0;
+  s.pad_force_n = 55.0;
+  s.finger_m = 0.0375;
+  s.bolt_state = BoltState::kOffHelix;
+  r.samples.push_back(s);
+  const std::string csv = SimulationCsv(r);
+  std::istringstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  const std::vector<std::string> names = Fields(header), values = Fields(row);
+  ASSERT_EQ(names.size(), values.size());
+  auto at = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return values[i];
+    }
+    return std::string("missing");
+  };
+  EXPECT_EQ(std::stod(at("time_s")), 0.5);
+  EXPECT_EQ(std::stod(at("depth_m")), 0.001);
+  EXPECT_EQ(std::stod(at("slip_deg")), 3.0);
+  EXPECT_EQ(std::stod(at("grip_force_n")), 40.0);
+  EXPECT_EQ(std::stod(at("pad_force_n")), 55.0);
+  EXPECT_EQ(std::stod(at("finger_m")), 0.0375);
+  EXPECT_EQ(at("bolt_state"), "off_helix");
+  // The figure's column numbers (gnuplot counts from 1) name these columns.
+  EXPECT_EQ(names[SimulationColumns::kTime - 1], "time_s");
+  EXPECT_EQ(names[SimulationColumns::kDepth - 1], "depth_m");
+  EXPECT_EQ(names[SimulationColumns::kCommandedDepth - 1], "commanded_depth_m");
+  EXPECT_EQ(names[SimulationColumns::kSlip - 1], "slip_deg");
+  EXPECT_EQ(names[SimulationColumns::kBoltState - 1], "bolt_state");
+}
+
 TEST(SimulationPlot, ImpossibleStatesAreMarkedOnTheDepthAxisAndNotDrawnAsDepth) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not on PATH";
   ScopedTempDir tmp("simulation_plot");
