@@ -114,7 +114,7 @@ struct TurnResult {
   double bolt_deg{0.0};
   double advance_m{0.0};
   double max_penetration_m{0.0};
-  double mean_grip_n{0.0};
+  double mean_grip_n{0.0};  // the pads' mean normal force on the head
 };
 
 // Closes on the head (0.3 s for the last millimetre and the grip to settle), then turns the tool by
@@ -149,7 +149,7 @@ TurnResult Turn(PhysicsWorld& w, double roll_deg, double descent_per_turn_m) {
     w.SetJointTargets(a + (s - seg) * (b - a), Eigen::VectorXd((b - a) * waypoints * du));
     const StepContacts c = w.Step();
     r.max_penetration_m = std::max(r.max_penetration_m, c.max_penetration_m);
-    r.mean_grip_n += c.grip_force_n / steps;
+    r.mean_grip_n += 0.5 * (c.pad_force_n[0] + c.pad_force_n[1]) / steps;  // the pads' contact force
   }
   const Eigen::Vector3d x1 = w.ToolFrame().linear().col(0), z = w.ToolFrame().linear().col(2);
   r.tool_deg = std::atan2(x0.cross(x1).dot(z), x0.dot(x1)) * 180.0 / M_PI;
