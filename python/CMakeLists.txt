@@ -50,7 +50,7 @@ target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::bench srspl
 srsplan_warnings(srsplan_python)
 
 # The pure-Python files next to the module (copied at build time, so an edit needs no re-configure).
-set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py bench_split.py)
+set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py _cluster.py bench_split.py)
 set(copied)
 foreach(f ${SRSPLAN_PYTHON_FILES})
   add_custom_command(OUTPUT ${SRSPLAN_PYTHON_PACKAGE_DIR}/${f}

@@ -10,6 +10,7 @@ sweep on 1 worker, minus the same srsplan.run called in this process (wall time 
 
 import json
 import os
+import re
 import pathlib
 import statistics
 import subprocess
@@ -41,11 +42,13 @@ solvers: [srs]
 
 
 def sweep(path, out, workers):
-    env = dict(os.environ)
+    """(wall time of the whole command, its cluster start as the command prints it) in seconds."""
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "srsplan.sweep", str(path), "--out", str(out), "--workers", str(workers),
-                    "--quiet"], check=True, stdout=subprocess.DEVNULL, env=env)
-    return time.perf_counter() - start
+    r = subprocess.run([sys.executable, "-m", "srsplan.sweep", str(path), "--out", str(out), "--workers", str(workers),
+                        "--quiet"], check=True, stdout=subprocess.PIPE, text=True)
+    wall = time.perf_counter() - start
+    started = re.search(r"started in ([0-9.]+) s", r.stdout)
+    return wall, float(started.group(1))
 
 
 def main():
@@ -53,14 +56,15 @@ def main():
         tmp = pathlib.Path(tmp)
         grid = tmp / "grid.yaml"
         grid.write_text(GRID)  # 10 x 2 x 2 solvers = 40 cells
-        t1 = sweep(grid, tmp / "one", 1)
-        t2 = sweep(grid, tmp / "two", 2)
+        t1, c1 = sweep(grid, tmp / "one", 1)
+        t2, c2 = sweep(grid, tmp / "two", 2)
         print(f"40-cell sweep: 1 worker {t1:.2f} s, 2 workers {t2:.2f} s: {t1 / t2:.2f}x "
               f"(wall time of python3 -m srsplan.sweep, cluster start included); {os.cpu_count()} cores")
+        print(f"  of which the cluster's start: 1 worker {c1:.2f} s, 2 workers {c2:.2f} s")
 
         trivial = tmp / "trivial.yaml"
         trivial.write_text(TRIVIAL)
-        t_sweep = sweep(trivial, tmp / "trivial", 1)
+        t_sweep, _ = sweep(trivial, tmp / "trivial", 1)
         inproc = []
         for i in range(20):
             start = time.perf_counter()

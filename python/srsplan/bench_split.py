@@ -11,7 +11,7 @@ import json
 import os
 import sys
 
-from . import _core
+from . import _cluster, _core
 from ._core import ScenarioError
 
 
@@ -61,18 +61,7 @@ def main(argv=None):
         print("srsplan.bench_split: error: --random-obstacles: expected a positive number of scenes", file=sys.stderr)
         return 1
 
-    import logging
-
-    from distributed import Client, LocalCluster
-
-    logging.getLogger("distributed").setLevel(logging.ERROR)
-    cluster = None
-    if args.scheduler:
-        client = Client(args.scheduler)
-    else:
-        cluster = LocalCluster(n_workers=args.workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                               dashboard_address=None, host="127.0.0.1")
-        client = Client(cluster)
+    client, cluster, _ = _cluster.connect(args.scheduler, args.workers)
     try:
         workers = max(1, len(client.scheduler_info()["workers"]))
         parts = args.parts or 4 * workers
@@ -83,9 +72,7 @@ def main(argv=None):
         print(f"srsplan.bench_split: error: {e}", file=sys.stderr)
         return 1
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        _cluster.close(client, cluster)
     sys.stdout.write(_core.bench_clearance_table(result))
     if args.json:
         tmp = f"{args.json}.tmp-{os.getpid()}"

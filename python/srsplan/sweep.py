@@ -18,7 +18,7 @@ import os
 import shutil
 import sys
 
-from . import _cells, _sweep_file
+from . import _cells, _cluster, _sweep_file
 from ._core import ScenarioError
 
 # Columns that vary from run to run (everything else is identical whatever the number of workers).
@@ -117,11 +117,13 @@ def run_sweep(sweep, out, client, progress=False):
     os.makedirs(cells_dir, exist_ok=True)
     todo = [c for c in sweep.cells if not _cells.finished(os.path.join(cells_dir, c.id))]
     skipped = len(sweep.cells) - len(todo)
-    futures = {}
-    for c in todo:
-        f = client.submit(_cells.run_cell, sweep.scenario, os.path.join(os.path.abspath(cells_dir), c.id), c.overrides,
-                          c.solver, key=f"srsplan-cell-{sweep.name}-{c.id}", pure=False)
-        futures[f] = c
+    # Every cell in one call: a submit per cell would cost a graph message, and distributed's look-up of
+    # the calling code, per cell (tens of milliseconds each on a loaded machine).
+    folder = os.path.abspath(cells_dir)
+    futures = dict(zip(client.map(_cells.run_cell, [sweep.scenario] * len(todo),
+                                  [os.path.join(folder, c.id) for c in todo], [c.overrides for c in todo],
+                                  [c.solver for c in todo], key=[f"srsplan-cell-{sweep.name}-{c.id}" for c in todo],
+                                  pure=False), todo)) if todo else {}
     errors, seconds = {}, {}
     bar = None
     if progress:
@@ -166,27 +168,14 @@ def main(argv=None):
     out = args.out or os.path.join("results", sweep.name)
     progress = not args.quiet and sys.stderr.isatty()
 
-    import logging
-
-    from distributed import Client, LocalCluster
-
-    logging.getLogger("distributed").setLevel(logging.ERROR)
-    if args.scheduler:
-        client = Client(args.scheduler)
-        cluster = None
-    else:
-        workers = args.workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                               host="127.0.0.1")
-        client = Client(cluster)
+    client, cluster, start_s = _cluster.connect(args.scheduler, args.workers)
+    where = f"scheduler {args.scheduler}" if args.scheduler else f"{len(cluster.workers)} local workers"
     try:
         summary = run_sweep(sweep, out, client, progress)
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        _cluster.close(client, cluster)
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells, {summary['ok']} run, {summary['skipped']} finished before, "
-          f"{summary['error']} failed; results: {out}")
+          f"{summary['error']} failed; results: {out}; cluster ({where}) started in {start_s:.2f} s")
     return 1 if summary["error"] else 0
 
 
