@@ -17,6 +17,7 @@
 #include "app/interrupt.h"
 #include "bench/plan_benchmark.h"
 #include "bench/plan_benchmark_report.h"
+#include "bench/plan_experiment.h"
 #include "planner/constrained/constrained_planner.h"
 #include "planner/scenario/atomic_file.h"
 #include "planner/scenario/gnuplot_plots.h"
@@ -33,23 +34,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> Split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-// A flag's value checked against `range`: the message is the scenario key's, after the flag's name.
-double Flag(const char* flag, const std::string& text, const planner::ValueRange& range) {
-  const planner::ValueRange::Parsed p = range.Parse(text);
-  if (!p.value) throw std::invalid_argument(std::string(flag) + ": " + p.error);
-  return *p.value;
-}
-
 std::string LocalTime(std::chrono::system_clock::time_point when) {
   const std::time_t t = std::chrono::system_clock::to_time_t(when);
   std::tm tm{};
@@ -62,41 +46,15 @@ std::string LocalTime(std::chrono::system_clock::time_point when) {
 }  // namespace
 
 int RunBenchPlan(const BenchPlanArgs& args) {
-  bench::PlanBenchmarkOptions o;
-  o.runs = static_cast<int>(Flag("--runs", args.runs, bench::kPlanRunsRange));
-  if (!args.rrtconnect_runs.empty()) {
-    o.rrtconnect_runs = static_cast<int>(Flag("--rrtconnect-runs", args.rrtconnect_runs, bench::kPlanRunsRange));
-  }
-  if (!args.time_limit_s.empty()) o.time_limit_s = Flag("--time-limit", args.time_limit_s, planner::kPlanTimeLimitRange);
-  for (const auto& item : Split(args.optimal_times)) {
-    o.optimal_time_limits_s.push_back(Flag("--optimal-times", item, planner::kPlanTimeLimitRange));
-  }
-  if (args.projections == "all") {
-    o.projections = planner::AllProjections();
-  } else {
-    for (const auto& name : Split(args.projections)) {
-      const auto p = planner::ParseProjection(name);
-      if (!p) throw std::invalid_argument("--projections: unknown projection '" + name + "'");
-      o.projections.push_back(*p);
-    }
-  }
-  if (args.planners == "all") {
-    o.planners = planner::ConstrainedPlannerNames();
-  } else {
-    for (const auto& name : Split(args.planners)) {
-      const auto& names = planner::ConstrainedPlannerNames();
-      if (std::find(names.begin(), names.end(), name) == names.end()) {
-        throw std::invalid_argument("--planners: unknown planner '" + name + "'");
-      }
-      o.planners.push_back(name);
-    }
-  }
-  LoadOptions load;
-  load.set = args.set;
-  ScenarioPlan plan = LoadScenarioPlan(args.scenario, load);
-  if (plan.sweep || !plan.runs.front().spec.plan) {
-    throw ScenarioError(args.scenario + ": task.kind: bench plan needs a scenario with task kind plan");
-  }
+  bench::PlanBenchmarkFlags flags;
+  flags.runs = args.runs;
+  flags.rrtconnect_runs = args.rrtconnect_runs;
+  flags.projections = args.projections;
+  flags.planners = args.planners;
+  flags.time_limit_s = args.time_limit_s;
+  flags.optimal_times = args.optimal_times;
+  const bench::PlanBenchmarkOptions o = bench::ParsePlanBenchmarkFlags(flags);
+  ScenarioPlan plan = bench::LoadPlanBenchmarkScenario(args.scenario, args.set);
   plan.runs.front().spec.cancel = InterruptFlag();
   const Scenario& s = plan.runs.front();
   const planner::PlanRequest& request = s.spec.plan->request;
@@ -106,13 +64,7 @@ int RunBenchPlan(const BenchPlanArgs& args) {
   if (!args.out.empty()) staged = std::make_unique<StagedDirectory>(args.out, args.force, RunInputs(plan));
 
   const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
-  std::printf("bench plan %s: runs %d", s.name.c_str(), o.runs);
-  if (o.rrtconnect_runs) std::printf(" (RRTConnect %d)", *o.rrtconnect_runs);
-  std::printf(", time limit %g s, tolerance %g (newton at OMPL's %g), motion step %g rad, seeds from %u, "
-              "clearance margin %g m, %s\n",
-              bench::BenchTimeLimit(s.spec, o), request.constraint.tolerance, planner::OmplDefaultProjectionTolerance(),
-              request.motion_step_rad, bench::BenchFirstSeed(s.spec, o), request.clearance_margin_m,
-              request.simplify ? "simplified" : "not simplified");
+  std::fputs(bench::PlanBenchmarkHeader(s, o).c_str(), stdout);
   std::fflush(stdout);
   const auto wall_start = std::chrono::system_clock::now();
   const auto t0 = std::chrono::steady_clock::now();

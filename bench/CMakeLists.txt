@@ -11,10 +11,10 @@ srsplan_warnings(srsplan_bench)
 # The constrained planning experiment on a plan run's validated spec (srsplan_plan_benchmark and
 # `srsplan bench plan`), its report writers (tables, runs, JSON, OMPL's log, box plots) and the chart IK
 # benchmark.
-add_library(srsplan_plan_bench plan_benchmark.cpp plan_benchmark_report.cpp chart_ik_benchmark.cpp)
+add_library(srsplan_plan_bench plan_benchmark.cpp plan_benchmark_report.cpp plan_experiment.cpp chart_ik_benchmark.cpp)
 add_library(srsplan::plan_bench ALIAS srsplan_plan_bench)
 target_compile_features(srsplan_plan_bench PUBLIC cxx_std_17)
-target_link_libraries(srsplan_plan_bench PUBLIC srsplan::constrained srsplan::planner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(srsplan_plan_bench PUBLIC srsplan::scenario srsplan::constrained srsplan::planner PRIVATE nlohmann_json::nlohmann_json)
 srsplan_warnings(srsplan_plan_bench)
 add_executable(srsplan_plan_benchmark plan_benchmark_main.cpp)
 target_link_libraries(srsplan_plan_benchmark PRIVATE srsplan::plan_bench srsplan::scenario)

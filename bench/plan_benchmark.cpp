@@ -68,17 +68,21 @@ std::vector<PlanCell> RunPlanBenchmark(const planner::RunSpec& spec, const PlanB
     cell.projection = cs.projection;
     cell.planner = cs.planner;
     cell.time_limit_s = cs.time_limit_s;
-    cell.runs = cs.planner == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs
-                : cs.planner != "RRTConnect" && options.other_runs  ? *options.other_runs
-                                                                    : options.runs;
+    const int cell_runs = cs.planner == "RRTConnect" && options.rrtconnect_runs ? *options.rrtconnect_runs
+                          : cs.planner != "RRTConnect" && options.other_runs  ? *options.other_runs
+                                                                              : options.runs;
+    // This part's runs: [first, end) of the cell's.
+    const int first = std::clamp(options.first_run, 0, cell_runs);
+    const int end = options.run_count ? std::clamp(first + *options.run_count, first, cell_runs) : cell_runs;
+    cell.runs = end - first;
     // The request `srsplan run` plans; the cell varies the planner, the seed and the time limit.
     planner::PlanRequest request = planner::PlanRequestFor(spec, cs.projection);
     request.planner = cs.planner;
     request.time_limit_s = cs.time_limit_s;
-    for (int r = 0; r < cell.runs; ++r) {
+    for (int r = first; r < end; ++r) {
       if (progress) {
         *progress << "\rcell " << (c + 1) << "/" << specs.size() << " " << CellPlannerLabel(cell) << " / "
-                  << planner::to_string(cs.projection) << ": run " << (r + 1) << "/" << cell.runs << ", solved "
+                  << planner::to_string(cs.projection) << ": run " << (r + 1) << "/" << end << ", solved "
                   << cell.solved << "          " << std::flush;
       }
       request.seed = first_seed + static_cast<std::uint32_t>(r);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ struct PlanBenchmarkOptions {
   /** The optimal planner (planner::OptimalPlannerNames) runs once per budget here, so that the table
    *  gives its path length against time; empty = the time limit alone. */
   std::vector<double> optimal_time_limits_s;
+  /** A part of the runs (bench/plan_experiment.h): runs first_run .. first_run + run_count - 1 of every
+   *  cell (seeds first_seed + run), clipped to the cell's runs; a cell's `runs` is then the part's.
+   *  Unset run_count = every run from first_run. */
+  int first_run{0};
+  std::optional<int> run_count;
 };
 
 /** One run of a cell. */

@@ -28,7 +28,7 @@ set(SRSPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/srsplan)
 # The module links our static libraries into a shared object: their code must be position independent
 # (Debian's GCC compiles for PIE executables by default). The executables keep the default flags.
 set_target_properties(srsplan_ik srsplan_scene srsplan_physics srsplan_planner srsplan_constrained srsplan_scenario
-                      srsplan_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      srsplan_bench srsplan_plan_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(srsplan_python MODULE
   src/module.cpp
@@ -45,7 +45,7 @@ set_target_properties(srsplan_python PROPERTIES
 target_include_directories(srsplan_python PRIVATE ${PROJECT_SOURCE_DIR})
 # The libraries, never the program's glue (srsplan_app_core): the scenario library reads files and runs
 # them, the report library writes report.html, bench the clearance experiment's parts.
-target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
+target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::plan_bench srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
                                              srsplan::planner Threads::Threads)
 srsplan_warnings(srsplan_python)
 
