@@ -2,6 +2,7 @@
 python3 -m srsplan.bench_split on a real Dask cluster, both giving the serial command's table and figures."""
 
 import json
+import re
 import subprocess
 
 from conftest import SCENARIOS, run_cli
@@ -59,3 +60,61 @@ def sweep_parts(scenes, parts):
     ranges = part_ranges(scenes, parts)
     assert sum(n for _, n in ranges) == scenes and [f for f, _ in ranges] == [0, 2, 4]
     return ranges
+
+
+# bench plan: a cheap plan (RRTConnect solves it in milliseconds on either space, well inside the time
+# limit, so every run's result depends on its seed only) with figures that differ from seed to seed.
+PLAN = SCENARIOS / "plan_insert_beside_plate.yaml"
+PLAN_ARGS = ["--runs", "5", "--planners", "RRTConnect", "--projections", "srs_chart,atlas"]
+# The table's timing columns (they vary from run to run); every other column is the serial one.
+PLAN_TIMING_COLUMNS = {"median_s", "p90_s", "mean_s", "simplify_s", "ik_med_us", "ik_p99_us"}
+
+
+def plan_table(text):
+    """(first line, [{column: value} per cell row], comparison lines without their times) of a bench plan table."""
+    lines = text.splitlines()
+    header = lines[1].split()
+    rows, comparison = [], []
+    for line in lines[2:]:
+        if line.startswith("srs_chart "):
+            comparison.append(re.sub(r"; median [^;]*", "", line))
+        else:
+            rows.append({k: v for k, v in zip(header, line.split()) if k not in PLAN_TIMING_COLUMNS})
+    return lines[0], rows, comparison
+
+
+def serial_bench_plan(*args):
+    r = run_cli("bench", "plan", PLAN, *(args or PLAN_ARGS), "--quiet")
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+def test_bench_plan_split_over_workers_gives_the_serial_table(shared_cluster):
+    serial = serial_bench_plan()
+    first, rows, comparison = plan_table(serial)
+    assert [r["space"] for r in rows] == ["srs_chart", "atlas"] and len(comparison) == 1
+    # The runs differ by seed: a part that planned other seeds than the serial run's would show.
+    later = plan_table(serial_bench_plan(*PLAN_ARGS[2:], "--set", "task.seed=4", "--runs", "2"))[1]
+    assert rows[0]["checked"] != later[0]["checked"]
+    r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "plan", str(PLAN), *PLAN_ARGS, "--parts", "3",
+                        "--scheduler", shared_cluster.address], capture_output=True, text=True, env=env())
+    assert r.returncode == 0, r.stderr
+    assert plan_table(r.stdout) == (first, rows, comparison)
+
+
+def test_bench_plan_parts_merge_in_seed_order_only():
+    import srsplan
+
+    flags = {"runs": "5", "planners": "RRTConnect", "projections": "srs_chart"}
+    parts = [srsplan._core.bench_plan_part(str(PLAN), [], flags, first, n) for first, n in [(0, 2), (2, 3)]]
+    assert plan_table("first line\n" + srsplan._core.merge_bench_plan(parts))[1] == plan_table(serial_bench_plan(
+        "--runs", "5", "--planners", "RRTConnect", "--projections", "srs_chart"))[1]
+    try:
+        srsplan._core.merge_bench_plan(parts[::-1])
+    except ValueError as e:
+        assert "part 2 starts at seed 1, expected 6" in str(e)
+    else:
+        raise AssertionError("parts out of order were merged")
+    r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "plan", str(PLAN), "--runs", "0"], capture_output=True,
+                       text=True, env=env())
+    assert r.returncode == 1 and "--runs: " in r.stderr
