@@ -169,7 +169,8 @@ def main(argv=None):
     progress = not args.quiet and sys.stderr.isatty()
 
     client, cluster, start_s = _cluster.connect(args.scheduler, args.workers)
-    where = f"scheduler {args.scheduler}" if args.scheduler else f"{len(cluster.workers)} local workers"
+    n = len(cluster.workers) if cluster is not None else 0
+    where = f"scheduler {args.scheduler}" if args.scheduler else f"{n} local worker{'' if n == 1 else 's'}"
     try:
         summary = run_sweep(sweep, out, client, progress)
     finally:

@@ -5,6 +5,7 @@ LocalCluster run's; a worker killed mid-sweep; resume; a failing cell."""
 import csv
 import json
 import pathlib
+import re
 import shutil
 import signal
 import subprocess
@@ -24,6 +25,7 @@ def one_worker(tmp_path_factory):
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""  # quiet in a pipe
     assert f"{CELLS} cells, {CELLS} run, 0 finished before, 0 failed" in r.stdout
+    assert re.search(r"; cluster \(1 local worker\) started in [0-9.]+ s$", r.stdout.strip()), r.stdout
     return tmp / "out", table(tmp / "out")
 
 
