@@ -28,7 +28,7 @@ set(SRSPLAN_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/srsplan)
 # The module links our static libraries into a shared object: their code must be position independent
 # (Debian's GCC compiles for PIE executables by default). The executables keep the default flags.
 set_target_properties(srsplan_ik srsplan_scene srsplan_physics srsplan_planner srsplan_constrained srsplan_scenario
-                      srsplan_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      srsplan_bench srsplan_plan_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(srsplan_python MODULE
   src/module.cpp
@@ -45,12 +45,12 @@ set_target_properties(srsplan_python PROPERTIES
 target_include_directories(srsplan_python PRIVATE ${PROJECT_SOURCE_DIR})
 # The libraries, never the program's glue (srsplan_app_core): the scenario library reads files and runs
 # them, the report library writes report.html, bench the clearance experiment's parts.
-target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
+target_link_libraries(srsplan_python PRIVATE srsplan_report srsplan::plan_bench srsplan::bench srsplan::scenario srsplan::ik srsplan::scene
                                              srsplan::planner Threads::Threads)
 srsplan_warnings(srsplan_python)
 
 # The pure-Python files next to the module (copied at build time, so an edit needs no re-configure).
-set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py bench_split.py)
+set(SRSPLAN_PYTHON_FILES __init__.py _core.pyi py.typed sweep.py _sweep_file.py _cells.py _cluster.py bench_split.py)
 set(copied)
 foreach(f ${SRSPLAN_PYTHON_FILES})
   add_custom_command(OUTPUT ${SRSPLAN_PYTHON_PACKAGE_DIR}/${f}
