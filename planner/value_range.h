@@ -75,6 +75,8 @@ inline constexpr ValueRange kPlanTimeLimitRange{0.0, 3600.0, true, false, "s"};
 inline constexpr ValueRange kChartLengthWeightRange{0.0, 1000.0, true, false, "rad/m"};
 /** srs_chart: relaxation passes over the simplified solution's waypoints. */
 inline constexpr ValueRange kChartRelaxPassesRange{0.0, 1000.0, false, true, ""};
+/** srs_chart: the tree planners' range in the chart's distance (0 = OMPL's default). */
+inline constexpr ValueRange kChartRangeRange{0.0, 100.0, false, false, ""};
 /** A planner's iteration budget per plan. */
 inline constexpr ValueRange kPlanIterationsRange{1.0, 1e9, false, true, ""};
 

@@ -118,6 +118,49 @@ TEST(SrsChartPlanner, TheSameSeedGivesTheSamePathBits) {
   EXPECT_EQ(a.projection.calls, b.projection.calls);
 }
 
+TEST(SrsChartPlanner, AFreeDirectMotionIsThePlanAndEveryStateOfItIsChecked) {
+  // No obstacles and a goal that turns joints 1 and 7 only (the tool keeps pointing down, the joint-1
+  // axis being vertical): the direct motion start -> goal is valid, so a feasibility planner's answer is
+  // that one motion (two waypoints), walked at the motion step, each state checked once (start, goal and
+  // the states between: as many validity checks as reported states, plus the start and the goal checked
+  // once more when the request is read).
+  const ConstrainedPlanner planner(Iiwa(), nullptr);
+  for (const std::string& name : FeasibilityPlannerNames()) {
+    SCOPED_TRACE(name);
+    PlanRequest request = Request(name, 1);
+    request.goal = request.start;
+    request.goal[0] += 0.3;
+    request.goal[6] -= 0.4;
+    const PlanResult result = planner.Plan(request);
+    ASSERT_EQ(result.status, PlanStatus::kSolved) << result.message;
+    EXPECT_EQ(result.raw_states, 2);
+    EXPECT_EQ(result.simplified_states, 2);
+    ASSERT_GE(result.path.size(), 9u);  // 0.4 rad on joint 7 at 0.05 rad a step
+    EXPECT_EQ(result.projection.checked_states, static_cast<long>(result.path.size()) + 2);
+    for (std::size_t i = 0; i < result.path.size(); ++i) {
+      const Eigen::Isometry3d X = IiwaDhForwardKinematics(result.path[i]);
+      EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9) << "state " << i;
+      if (i > 0) EXPECT_LE((result.path[i] - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+    }
+  }
+}
+
+TEST(SrsChartPlanner, TheRangeBoundsEveryMotionOfTheRawTree) {
+  // RRTConnect adds motions no longer than its range in the chart's distance; a raw path of the wall
+  // case with a short range has at least (its chart length) / range motions, so more waypoints than
+  // with OMPL's default range (a fifth of the chart's extent, several times longer).
+  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  PlanRequest request = Request("RRTConnect", 2);
+  request.simplify = false;
+  const PlanResult wide = planner.Plan(request);
+  request.chart.range = 0.1;
+  const PlanResult fine = planner.Plan(request);
+  ASSERT_EQ(wide.status, PlanStatus::kSolved) << wide.message;
+  ASSERT_EQ(fine.status, PlanStatus::kSolved) << fine.message;
+  ExpectValidWallPath(request, fine);
+  EXPECT_GT(fine.raw_states, 2 * wide.raw_states);
+}
+
 // Goals on another branch than the wall case's start, found by the SRS IK at poses pointing down (no
 // obstacles): `start_has` says whether the start's branch has an answer inside the limits at the same
 // pose and swivel.

@@ -23,6 +23,9 @@ struct SrsChartOptions {
    *  halfway towards the midpoint of its neighbours when both motions stay valid and the joint path gets
    *  shorter); 0 = none. */
   int relax_passes{30};
+  /** The longest motion RRTConnect, BiTRRT and KPIECE1 add in one step, in the chart's distance; 0 = OMPL's
+   *  default (a fifth of the chart's maximum extent). */
+  double range{0.0};
   /** The sampler draws the swivel from the interval between the start's and the goal's swivel widened by
    *  this on both sides (rad) with probability swivel_band_share, else from the whole turn. */
   double swivel_band_margin_rad{0.5};

@@ -570,12 +570,20 @@ bool PlanInChart(const RobotModel& model, const ToolConstraintFunction& f, Valid
   auto objective = std::make_shared<JointLengthObjective>(si, &context, request.planner != "PRM");
   if (request.planner == "PRM") objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   ss.setOptimizationObjective(objective);
+  if (request.chart.range > 0.0 && planner->params().hasParam("range")) {
+    planner->params().setParam("range", std::to_string(request.chart.range));
+  }
   ss.setPlanner(planner);
   ss.setup();
   const auto t_setup = Clock::now();
   out->timings.setup_s = Seconds(t_begin, t_setup);
 
-  const ob::PlannerStatus status = ss.solve(MakeTermination(request));
+  // A feasibility planner's problem is solved by the direct motion start -> goal when that motion is
+  // valid (checked like any other, every state): tried first, it costs one motion check.
+  double t_direct = 0.0;
+  const bool direct = !IsOptimalPlanner(request.planner) && context.Walk(s0, g0, true, &t_direct);
+  const ob::PlannerStatus status =
+      direct ? ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION) : ss.solve(MakeTermination(request));
   const auto t_plan = Clock::now();
   out->timings.planning_s = Seconds(t_setup, t_plan);
   out->ompl_status = static_cast<int>(ob::PlannerStatus::StatusType(status));
@@ -584,16 +592,18 @@ bool PlanInChart(const RobotModel& model, const ToolConstraintFunction& f, Valid
     out->message = "cancelled";
     return false;
   }
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
+  if (!direct && (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath())) {
     out->status = PlanStatus::kNotSolved;
     out->message = std::string("the planner ended with ") + status.asString();
     out->projection.checked_states = validity.checks;
   out->projection.collision_queries = validity.queries;
     return false;
   }
-  og::PathGeometric path = ss.getSolutionPath();
+  og::PathGeometric path = direct ? og::PathGeometric(si, start.get(), goal.get()) : ss.getSolutionPath();
   out->raw_states = static_cast<int>(path.getStateCount());
-  if (request.simplify) {
+  if (direct) {
+    out->message += std::string(out->message.empty() ? "" : "; ") + "the direct motion start -> goal is valid";
+  } else if (request.simplify) {
     og::PathSimplifier simplifier(si, ss.getGoal(), objective);
     simplifier.simplifyMax(path);
     Relax(path, si, context, request.chart.relax_passes);

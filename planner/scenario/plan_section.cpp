@@ -183,6 +183,13 @@ const Section<PlanBuild>& PlanSection() {
                                 b->task.request.chart.relax_passes =
                                     static_cast<int>(internal::NumberIn(c.doc, n, f, planner::kChartRelaxPassesRange));
                               }}),
+      Ranged(planner::kChartRangeRange,
+             Field<PlanBuild>{"chart_range", Num(R{}.chart.range),
+                              "srs_chart: the longest motion RRTConnect, BiTRRT and KPIECE1 add in one step, in the "
+                              "chart's distance (0 = OMPL's default, a fifth of the chart's extent)",
+                              [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
+                                b->task.request.chart.range = internal::NumberIn(c.doc, n, f, planner::kChartRangeRange);
+                              }}),
       {"simplify", YesNo(R{}.simplify), "simplify the solution on the constrained space before interpolating it",
        [](Ctx& c, const YAML::Node& n, const std::string& f, PlanBuild* b) {
          b->task.request.simplify = internal::Bool(c.doc, n, f);
