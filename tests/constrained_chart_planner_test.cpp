@@ -145,7 +145,7 @@ TEST(SrsChartPlanner, AFreeDirectMotionIsThePlanAndEveryStateOfItIsChecked) {
   }
 }
 
-TEST(SrsChartPlanner, TheRangeBoundsEveryMotionOfTheRawTree) {
+TEST(SrsChartPlanner, AShortRangeGivesARawPathOfMoreShorterMotions) {
   // RRTConnect adds motions no longer than its range in the chart's distance; a raw path of the wall
   // case with a short range has at least (its chart length) / range motions, so more waypoints than
   // with OMPL's default range (a fifth of the chart's extent, several times longer).
