@@ -5,6 +5,14 @@ include(GoogleTest)
 srsplan_require(PNG libpng-dev)  # the report's browser test reads chromium's screenshots
 file(GLOB SRSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp plan_fixtures.cpp clearance_oracle.cpp)
+# Compile cost, CI's largest (docs/running.md, "Build and test time"): each test file alone spent 10-16 s of
+# CPU at -O3, much of it parsing the same Eigen, GoogleTest, FCL and standard headers again. A unity build compiles
+# the test files SRSPLAN_TEST_UNITY_BATCH at a time as one translation unit each (1 or 0: one per file, for
+# editing one test). Every test file keeps its helpers in an anonymous namespace under names of its own.
+set(SRSPLAN_TEST_UNITY_BATCH 8 CACHE STRING "Test files compiled together as one unit (1: each alone)")
+if(SRSPLAN_TEST_UNITY_BATCH GREATER 1)
+  set_target_properties(srsplan_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SRSPLAN_TEST_UNITY_BATCH})
+endif()
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle. The physics tests drive
 # the Bullet world through its library (no Bullet type in a test). The constrained planner's (plan_bench,
 # OMPL) comes first so OMPL is linked before orocos-kdl.
@@ -13,6 +21,9 @@ target_link_libraries(srsplan_tests PRIVATE srsplan::plan_bench srsplan_app_core
 target_compile_definitions(srsplan_tests PRIVATE SRSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  SRSPLAN_BINARY="$<TARGET_FILE:srsplan>")
 srsplan_warnings(srsplan_tests)
+# The test code itself at -O1 in Release (the libraries it tests stay -O3): the tests' own code (fixtures,
+# oracles) is not where their time goes, and -O1 compiles it in less CPU time (docs/running.md).
+target_compile_options(srsplan_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 # The report's browser test decodes chromium's screenshots with libpng and keeps them in the build folder.
 target_link_libraries(srsplan_tests PRIVATE PNG::PNG)
 # The scenario mutation test reads and writes YAML itself (the mutants).

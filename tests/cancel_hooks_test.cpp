@@ -25,7 +25,7 @@ namespace {
 using srsplan::testing::Iiwa;
 
 // A start inside the limits, away from singularities (elbow and wrist bent).
-Eigen::VectorXd Start() {
+Eigen::VectorXd CancelStart() {
   Eigen::VectorXd q(7);
   q << 0.3, 0.5, 0.0, -1.3, 0.0, 0.9, 0.0;
   return q;
@@ -39,7 +39,7 @@ RunSpec CircleSpec(int points) {
   circle.radius_m = 0.05;
   circle.points_per_cycle = points;
   spec.task = circle;
-  spec.initial_joints = Start();
+  spec.initial_joints = CancelStart();
   for (const char* name : {"kdl", "srs"}) {
     SolverRunSpec s;
     s.label = name;
@@ -52,7 +52,7 @@ RunSpec CircleSpec(int points) {
 TEST(CancelHooks, SolvePathStopsBeforeThePointAfterTheFlagIsSet) {
   const KdlSolver kdl(Iiwa());
   const CartesianPath path = GeneratePath(Iiwa(), CircleTask{0.05, Plane::kXY, std::nullopt, Turn::kCounterClockwise, 20, 1},
-                                          Start());
+                                          CancelStart());
   ASSERT_GT(path.size(), 10);
   std::atomic<bool> cancel{false};
   PathRunOptions options;
@@ -60,10 +60,10 @@ TEST(CancelHooks, SolvePathStopsBeforeThePointAfterTheFlagIsSet) {
   options.progress = [&cancel](int done, int) {
     if (done == 7) cancel = true;
   };
-  const PathSolution s = SolvePath(kdl, path, Start(), options);
+  const PathSolution s = SolvePath(kdl, path, CancelStart(), options);
   EXPECT_EQ(s.points.size(), 7u) << "seven points solved, then the flag";
   options.cancel = nullptr;
-  EXPECT_EQ(SolvePath(kdl, path, Start(), options).points.size(), static_cast<std::size_t>(path.size()));
+  EXPECT_EQ(SolvePath(kdl, path, CancelStart(), options).points.size(), static_cast<std::size_t>(path.size()));
 }
 
 TEST(CancelHooks, ThePipelineStopsAndSaysItWasCancelled) {

@@ -25,18 +25,18 @@ namespace {
 using srsplan::testing::Iiwa;
 using srsplan::testing::IiwaDhForwardKinematics;
 
-struct World {
+struct ChartWorld {
   srsplan::testing::PlanCase plan_case = srsplan::testing::WallCase(Iiwa());
   RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   CollisionWorld world{Iiwa(), geometry, plan_case.obstacles};
 };
-const World& TheWorld() {
-  static const World w;
+const ChartWorld& TheChartWorld() {
+  static const ChartWorld w;
   return w;
 }
 
-PlanRequest Request(const std::string& planner, std::uint32_t seed) {
-  const auto& c = TheWorld().plan_case;
+PlanRequest ChartRequest(const std::string& planner, std::uint32_t seed) {
+  const auto& c = TheChartWorld().plan_case;
   PlanRequest r;
   r.constraint = c.constraint;
   r.start = c.start;
@@ -55,7 +55,7 @@ void ExpectValidWallPath(const PlanRequest& request, const PlanResult& result) {
   ASSERT_GE(result.path.size(), 2u);
   EXPECT_EQ(result.path.front(), request.start);
   EXPECT_EQ(result.path.back(), request.goal);
-  auto ws = TheWorld().world.MakeWorkspace();
+  auto ws = TheChartWorld().world.MakeWorkspace();
   ClearanceResult clearance;
   for (std::size_t i = 0; i < result.path.size(); ++i) {
     SCOPED_TRACE("state " + std::to_string(i));
@@ -63,7 +63,7 @@ void ExpectValidWallPath(const PlanRequest& request, const PlanResult& result) {
     const Eigen::Isometry3d X = IiwaDhForwardKinematics(q);
     EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9);
     EXPECT_TRUE(Iiwa().WithinLimits(q));
-    TheWorld().world.Evaluate(q, *ws, &clearance);
+    TheChartWorld().world.Evaluate(q, *ws, &clearance);
     EXPECT_FALSE(clearance.collision);
     if (i > 0) {
       EXPECT_LE((q - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
@@ -73,10 +73,10 @@ void ExpectValidWallPath(const PlanRequest& request, const PlanResult& result) {
 }
 
 TEST(SrsChartPlanner, EveryPlannerPlansAroundTheWallAndEveryStateIsValid) {
-  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  const ConstrainedPlanner planner(Iiwa(), &TheChartWorld().world);
   for (const std::string& name : ConstrainedPlannerNames()) {
     SCOPED_TRACE(name);
-    const PlanRequest request = Request(name, 1);
+    const PlanRequest request = ChartRequest(name, 1);
     const PlanResult result = planner.Plan(request);
     ExpectValidWallPath(request, result);
     EXPECT_GT(result.projection.checked_states, 0);
@@ -87,7 +87,7 @@ TEST(SrsChartPlanner, EveryPlannerPlansAroundTheWallAndEveryStateIsValid) {
 TEST(SrsChartPlanner, TheRelaxationNeverLengthensThePath) {
   // The same seed with and without relaxation: the same raw path, then waypoints moved only when the
   // walked joint length gets shorter (the length measured here on the reported joints).
-  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  const ConstrainedPlanner planner(Iiwa(), &TheChartWorld().world);
   auto length = [](const PlanResult& r) {
     double l = 0.0;
     for (std::size_t i = 1; i < r.path.size(); ++i) l += (r.path[i] - r.path[i - 1]).norm();
@@ -95,7 +95,7 @@ TEST(SrsChartPlanner, TheRelaxationNeverLengthensThePath) {
   };
   int shorter = 0;
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-    PlanRequest request = Request("RRTConnect", seed);
+    PlanRequest request = ChartRequest("RRTConnect", seed);
     request.chart.relax_passes = 0;
     const PlanResult plain = planner.Plan(request);
     request.chart.relax_passes = 30;
@@ -109,9 +109,9 @@ TEST(SrsChartPlanner, TheRelaxationNeverLengthensThePath) {
 }
 
 TEST(SrsChartPlanner, TheSameSeedGivesTheSamePathBits) {
-  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
-  const PlanResult a = planner.Plan(Request("RRTConnect", 4));
-  const PlanResult b = planner.Plan(Request("RRTConnect", 4));
+  const ConstrainedPlanner planner(Iiwa(), &TheChartWorld().world);
+  const PlanResult a = planner.Plan(ChartRequest("RRTConnect", 4));
+  const PlanResult b = planner.Plan(ChartRequest("RRTConnect", 4));
   ASSERT_EQ(a.status, PlanStatus::kSolved) << a.message;
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << "state " << i;
@@ -129,24 +129,24 @@ std::vector<OtherBranchGoal> OtherBranchGoals(bool start_has) {
   const SrsSolver solver(Iiwa());
   auto ws = solver.MakeWorkspace();
   IkResult r, s;
-  const SrsBranch start_branch = *solver.BranchOf(TheWorld().plan_case.start);
+  const SrsBranch start_branch = *solver.BranchOf(TheChartWorld().plan_case.start);
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<OtherBranchGoal> out;
-  const ToolConstraintFunction f(Iiwa(), TheWorld().plan_case.constraint);
+  const ToolConstraintFunction f(Iiwa(), TheChartWorld().plan_case.constraint);
   for (int k = 0; k < 20000 && out.size() < 3; ++k) {
     Eigen::Isometry3d X_BE = Eigen::Isometry3d::Identity();
     X_BE.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                     Eigen::AngleAxisd(-M_PI + 2 * M_PI * unit(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     X_BE.translation() = Eigen::Vector3d(0.3 + 0.4 * unit(rng), -0.5 + unit(rng), 0.2 + 0.5 * unit(rng));
-    const Eigen::Isometry3d X_BT = X_BE * TheWorld().plan_case.constraint.X_TE.inverse();
+    const Eigen::Isometry3d X_BT = X_BE * TheChartWorld().plan_case.constraint.X_TE.inverse();
     const double swivel = -1.0 + 2.0 * unit(rng);
     SrsBranch b = start_branch;
     b.sign[static_cast<std::size_t>(k % 3)] *= -1;
-    solver.SolveOnBranch(X_BT, swivel, b, TheWorld().plan_case.start, IkOptions{}, *ws, &r);
+    solver.SolveOnBranch(X_BT, swivel, b, TheChartWorld().plan_case.start, IkOptions{}, *ws, &r);
     if (!r.solved()) continue;
     if (!Iiwa().WithinLimits(r.q) || f.Violation(r.q) > 1e-9) continue;
-    solver.SolveOnBranch(X_BT, swivel, start_branch, TheWorld().plan_case.start, IkOptions{}, *ws, &s);
+    solver.SolveOnBranch(X_BT, swivel, start_branch, TheChartWorld().plan_case.start, IkOptions{}, *ws, &s);
     if (s.solved() != start_has) continue;
     out.push_back({r.q, s.solved() ? s.q : Eigen::VectorXd()});
   }
@@ -158,7 +158,7 @@ TEST(SrsChartPlanner, AGoalOnAnotherBranchIsSolvedAgainOnTheStartsBranch) {
   ASSERT_EQ(goals.size(), 3u);
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   for (const auto& g : goals) {
-    PlanRequest request = Request("RRTConnect", 1);
+    PlanRequest request = ChartRequest("RRTConnect", 1);
     request.goal = g.q;
     const PlanResult result = planner.Plan(request);
     ASSERT_EQ(result.status, PlanStatus::kSolved) << result.message;
@@ -177,7 +177,7 @@ TEST(SrsChartPlanner, AGoalWhosePoseTheStartsBranchCannotReachIsRefusedNamingBot
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   const SrsSolver solver(Iiwa());
   for (const auto& g : goals) {
-    PlanRequest request = Request("RRTConnect", 1);
+    PlanRequest request = ChartRequest("RRTConnect", 1);
     request.goal = g.q;
     const PlanResult result = planner.Plan(request);
     EXPECT_EQ(result.status, PlanStatus::kInvalidGoal);
@@ -195,7 +195,7 @@ TEST(SrsChartPlanner, AStartOnABranchBoundaryIsRefused) {
   start << 0.0, 1.2, 0.0, 0.0, 0.0, M_PI - 1.2, 0.0;
   ASSERT_LT((IiwaDhForwardKinematics(start).linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
   const ConstrainedPlanner planner(Iiwa(), nullptr);
-  PlanRequest request = Request("RRTConnect", 1);
+  PlanRequest request = ChartRequest("RRTConnect", 1);
   request.start = start;
   const PlanResult result = planner.Plan(request);
   EXPECT_EQ(result.status, PlanStatus::kInvalidStart);
@@ -203,8 +203,8 @@ TEST(SrsChartPlanner, AStartOnABranchBoundaryIsRefused) {
 }
 
 TEST(PlanPathCheck, APathThatJumpsThroughTheWallOrLeavesTheConstraintIsAnInvalidPath) {
-  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
-  PlanRequest request = Request("RRTConnect", 1);
+  const ConstrainedPlanner planner(Iiwa(), &TheChartWorld().world);
+  PlanRequest request = ChartRequest("RRTConnect", 1);
   const PlanResult good = planner.Plan(request);
   ASSERT_EQ(good.status, PlanStatus::kSolved) << good.message;
   // The planner's own path passes the re-check, for every space's tolerance.
@@ -213,7 +213,7 @@ TEST(PlanPathCheck, APathThatJumpsThroughTheWallOrLeavesTheConstraintIsAnInvalid
     r.projection = p;
     EXPECT_EQ(planner.CheckPath(r, good.path).status, PlanStatus::kSolved) << to_string(p);
   }
-  const auto& c = TheWorld().plan_case;
+  const auto& c = TheChartWorld().plan_case;
   // Start and goal alone: both on the constraint and valid, but the flange crosses the wall between them.
   PlanResult jump = planner.CheckPath(request, {c.start, c.goal});
   EXPECT_EQ(jump.status, PlanStatus::kInvalidPath);

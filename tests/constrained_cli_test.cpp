@@ -33,7 +33,7 @@ using testing::RunSrsplan;
 using testing::ScopedTempDir;
 using testing::WriteText;
 
-std::string Scenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+std::string CliScenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
 
 /** What the re-check of a written path found. */
 struct SceneCheck {
@@ -106,7 +106,7 @@ TEST(PlanScenarios, EachIsSolvedAndItsWrittenPathHoldsTheConstraintAndClearsTheS
     for (const std::string& s : set) args += " --set '" + s + "'";
     SCOPED_TRACE(c.scenario + args);
     ScopedTempDir dir;
-    const auto run = RunSrsplan(dir.path(), "run '" + Scenario(c.scenario) + "' --out '" + (dir / "out").string() + "'" +
+    const auto run = RunSrsplan(dir.path(), "run '" + CliScenario(c.scenario) + "' --out '" + (dir / "out").string() + "'" +
                                                 args + " --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
@@ -115,7 +115,7 @@ TEST(PlanScenarios, EachIsSolvedAndItsWrittenPathHoldsTheConstraintAndClearsTheS
     EXPECT_LE(srs.at("max_violation").get<double>(), 1e-6);
     const auto path = testing::TrajectoryJoints(dir / "out/trajectory_srs.csv", 7);
     ASSERT_GE(path.size(), 2u);
-    const SceneCheck scene = ExpectCollisionFree(Scenario(c.scenario), set, path, c.margin_m);
+    const SceneCheck scene = ExpectCollisionFree(CliScenario(c.scenario), set, path, c.margin_m);
     std::printf("%s%s: %d configurations re-checked, min clearance %.4f m\n", c.scenario, args.c_str(),
                 scene.configurations, scene.min_clearance_m);
     for (std::size_t i = 0; i < path.size(); ++i) {
@@ -161,7 +161,7 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
   for (const auto& c : cases) {
     SCOPED_TRACE(c.scenario);
     ScopedTempDir dir;
-    const auto run = RunSrsplan(dir.path(), "run '" + Scenario(c.scenario) + "' --out '" + (dir / "out").string() +
+    const auto run = RunSrsplan(dir.path(), "run '" + CliScenario(c.scenario) + "' --out '" + (dir / "out").string() +
                                                 "' --set task.projections=[srs_chart] --set task.max_iterations=200000 --quiet");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const auto metrics = nlohmann::json::parse(ReadText(dir / "out/metrics.json"));
@@ -170,7 +170,7 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
     const auto path = testing::TrajectoryJoints(dir / "out/trajectory_srs_chart.csv", 7);
     ASSERT_GE(path.size(), 2u);
     // The scene's own collision world, from the scenario file, and its motion check at the motion step.
-    const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(c.scenario));
+    const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(CliScenario(c.scenario));
     const scenario::Scenario& s = plan.runs.front();
     const RobotGeometry geometry = RobotGeometry::FromModel(*s.model);
     const CollisionWorld world(*s.model, geometry, s.spec.scene->obstacles, s.spec.scene->world);
@@ -207,7 +207,7 @@ TEST(PlanScenarios, EachIsSolvedInTheSrsChartAndEveryStateAndMotionIsValid) {
 
 TEST(PlanScenarios, BadPlanScenariosNameTheFileAndField) {
   ScopedTempDir dir;
-  const std::string text = ReadText(Scenario("plan_wipe_plane"));
+  const std::string text = ReadText(CliScenario("plan_wipe_plane"));
   const std::string urdf = std::string(SRSPLAN_SOURCE_DIR) + "/meshes/iiwa14/urdf/iiwa14.urdf";
   const std::string base = ReplaceOnce(text, "../meshes/iiwa14/urdf/iiwa14.urdf", urdf);
   struct Bad {

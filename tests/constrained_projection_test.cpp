@@ -38,20 +38,20 @@ double SwivelChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 // ||F|| of a pointing-down axis constraint with a tool offset, and of an orientation + line constraint,
 // by the DH model.
-Eigen::Isometry3d Offset() {
+Eigen::Isometry3d ProjectionOffset() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(0.0, 0.0, 0.10);
   return X;
 }
 ToolConstraintSpec AxisDown() {
   ToolConstraintSpec s;
-  s.X_TE = Offset();
+  s.X_TE = ProjectionOffset();
   s.axis_B = Eigen::Vector3d(0, 0, -1);
   return s;
 }
 ToolConstraintSpec OrientationOnLine() {
   ToolConstraintSpec s;
-  s.X_TE = Offset();
+  s.X_TE = ProjectionOffset();
   Eigen::Matrix3d R;
   R << 1, 0, 0, 0, -1, 0, 0, 0, -1;
   s.orientation_B = R;

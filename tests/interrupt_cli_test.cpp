@@ -41,7 +41,7 @@ struct Child {
   fs::path out, err;
 };
 
-Child Start(const std::vector<std::string>& args, const fs::path& log_dir) {
+Child StartChild(const std::vector<std::string>& args, const fs::path& log_dir) {
   Child c;
   c.out = log_dir / "stdout.txt";
   c.err = log_dir / "stderr.txt";
@@ -139,7 +139,7 @@ TEST(InterruptCli, SigintDuringARunRemovesWhatItStagedAndNothingElse) {
   WriteText(work / ".out.tmp-1" / "not_ours.txt", "a staging name of another process\n");
   const fs::path out = work / "new_a" / "new_b" / "out";
   const std::string before = TreeSnapshot(tmp.path());
-  const Child c = Start(LongRun(out, false), logs.path());
+  const Child c = StartChild(LongRun(out, false), logs.path());
   const int status = SignalWhenReady(c, SIGINT, [&] { return fs::exists(StagingOf(out, c.pid) / ".srsplan-results"); });
   ExpectExit(status, 130, c.err, "SIGINT");
   EXPECT_EQ(TreeSnapshot(tmp.path()), before) << "the staging folder and the parents the run created must be gone";
@@ -154,7 +154,7 @@ TEST(InterruptCli, SigtermDuringARunWithForceKeepsThePreviousResults) {
                                                 "' --solvers srs --set task.cycles=1 --set outputs.plots=false");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const std::string before = TreeSnapshot(tmp.path());
-  const Child c = Start(LongRun(out, true), logs.path());
+  const Child c = StartChild(LongRun(out, true), logs.path());
   const int status = SignalWhenReady(c, SIGTERM, [&] { return fs::exists(StagingOf(out, c.pid) / ".srsplan-results"); });
   ExpectExit(status, 143, c.err, "SIGTERM");
   EXPECT_EQ(TreeSnapshot(tmp.path()), before) << "the earlier results must be exactly as they were";
@@ -166,7 +166,7 @@ TEST(InterruptCli, SigintDuringBenchIkWritesNothing) {
   ScopedTempDir logs("interrupt_logs");
   const fs::path json = tmp / "bench.json";
   const std::string before = TreeSnapshot(tmp.path());
-  const Child c = Start({"bench", "ik", "--solvers", "kdl", "--samples", "300000", "--json", json.string(), "--quiet"},
+  const Child c = StartChild({"bench", "ik", "--solvers", "kdl", "--samples", "300000", "--json", json.string(), "--quiet"},
                         logs.path());
   const int status = SignalWhenReady(c, SIGINT, [] { return true; });
   ExpectExit(status, 130, c.err, "SIGINT");

@@ -20,13 +20,13 @@ using srsplan::testing::IiwaUrdfPath;
 using srsplan::testing::ScopedTempDir;
 using srsplan::testing::WriteText;
 
-struct Box {
+struct MeshBounds {
   Eigen::Vector3d min{Eigen::Vector3d::Constant(1e300)};
   Eigen::Vector3d max{Eigen::Vector3d::Constant(-1e300)};
 };
 
-Box BoundsOf(const TriangleMesh& mesh) {
-  Box b;
+MeshBounds BoundsOf(const TriangleMesh& mesh) {
+  MeshBounds b;
   for (const auto& v : mesh.vertices) {
     b.min = b.min.cwiseMin(v);
     b.max = b.max.cwiseMax(v);
@@ -52,7 +52,7 @@ TEST(MeshLoader, EveryIiwaMeshLoadsAroundItsLink) {
   length["iiwa_link_7"] = model.X_NT().translation().z();
   length["iiwa_flange"] = 0.0;
 
-  std::map<std::string, Box> visual, collision;
+  std::map<std::string, MeshBounds> visual, collision;
   int obj = 0, stl = 0;
   for (const Shape& shape : model.shapes()) {
     SCOPED_TRACE(shape.link_name + " " + shape.mesh_path);
@@ -62,7 +62,7 @@ TEST(MeshLoader, EveryIiwaMeshLoadsAroundItsLink) {
     const std::string ext = shape.mesh_path.substr(shape.mesh_path.size() - 4);
     (ext == ".obj" ? obj : stl)++;
     EXPECT_EQ(ext, shape.collision ? ".stl" : ".obj");
-    const Box b = BoundsOf(mesh);
+    const MeshBounds b = BoundsOf(mesh);
     const double L = length.at(shape.link_name);
     // In the link's own frame, within 0.2 m of the segment from its origin to the next joint.
     EXPECT_GE(b.min.head<2>().minCoeff(), -0.2);
@@ -78,7 +78,7 @@ TEST(MeshLoader, EveryIiwaMeshLoadsAroundItsLink) {
   // Visual and collision shells of a link agree to within 1 cm.
   for (const auto& [link, vb] : visual) {
     ASSERT_EQ(collision.count(link), 1u) << link;
-    const Box& cb = collision.at(link);
+    const MeshBounds& cb = collision.at(link);
     EXPECT_LE((vb.min - cb.min).cwiseAbs().maxCoeff(), 0.01) << link;
     EXPECT_LE((vb.max - cb.max).cwiseAbs().maxCoeff(), 0.01) << link;
   }
@@ -102,7 +102,7 @@ TEST(MeshLoader, HandWrittenObjStlAndDae) {
   const TriangleMesh quad = LoadMesh((dir / "quad.obj").string());
   ExpectWellFormed(quad);
   EXPECT_EQ(quad.triangles.size(), 2u);  // the quad is triangulated
-  const Box qb = BoundsOf(quad);
+  const MeshBounds qb = BoundsOf(quad);
   EXPECT_LE((qb.max - Eigen::Vector3d(0.1, 0.2, 0.0)).norm(), 1e-7);
 
   WriteText(dir / "tri.stl", R"(solid t
@@ -125,7 +125,7 @@ endsolid t
   const TriangleMesh dae = LoadMesh((dir / "tri.dae").string());
   ExpectWellFormed(dae);
   ASSERT_EQ(dae.triangles.size(), 1u);
-  const Box db = BoundsOf(dae);
+  const MeshBounds db = BoundsOf(dae);
   EXPECT_NEAR(db.max.x(), 0.04, 1e-7);
   EXPECT_NEAR(db.max.y(), 0.06, 1e-7);
   EXPECT_NEAR(db.max.z(), 0.0, 1e-7);

@@ -23,8 +23,8 @@ using srsplan::testing::RunSrsplan;
 using srsplan::testing::ScopedTempDir;
 using srsplan::testing::WriteText;
 
-std::string Scenario(const std::string& name) { return SRSPLAN_SOURCE_DIR "/scenarios/" + name; }
-nlohmann::json Metrics(const fs::path& dir) { return nlohmann::json::parse(ReadText(dir / "metrics.json")); }
+std::string PhysicsScenario(const std::string& name) { return SRSPLAN_SOURCE_DIR "/scenarios/" + name; }
+nlohmann::json PhysicsMetrics(const fs::path& dir) { return nlohmann::json::parse(ReadText(dir / "metrics.json")); }
 
 TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeatsBitForBit) {
   ScopedTempDir tmp("physics_run");
@@ -32,10 +32,10 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
   const std::string args = " --simulate --solvers srs --set outputs.plots=false --set task.screw_points=80"
                            " --set task.reset_points=50";
   const fs::path a = tmp / "a", b = tmp / "b";
-  auto r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + a.string() + "'" + args);
+  auto r = RunSrsplan(tmp.path(), "run '" + PhysicsScenario("screw.yaml") + "' --out '" + a.string() + "'" + args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(a);
+  const auto m = PhysicsMetrics(a);
   const auto& sim = m.at("simulation").at("srs");
   EXPECT_EQ(sim.at("status"), "ok");
   // The thread's closed form: 2 strokes of (1.714 - (-3.0)) rad at 1 mm per turn.
@@ -56,7 +56,7 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
   EXPECT_EQ(row.substr(row.rfind(',') + 1), "threaded") << row;
   EXPECT_EQ(row.rfind("0.01,approach,0,", 0), 0u) << row;
   // Determinism: the same scenario gives the same bits (single-threaded, fixed step).
-  r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + b.string() + "'" + args);
+  r = RunSrsplan(tmp.path(), "run '" + PhysicsScenario("screw.yaml") + "' --out '" + b.string() + "'" + args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(ReadText(b / "simulation_srs.csv"), csv);
 }
@@ -64,11 +64,11 @@ TEST(PhysicsRun, ShortScrewRunDrivesTheBoltToPitchTimesTurnsWithoutSlipAndRepeat
 TEST(PhysicsRun, NearThePillarTheKdlElbowHitsItAndTheSrsArmStaysClear) {
   ScopedTempDir tmp("physics_run");
   const fs::path out = tmp / "out";
-  const auto r = RunSrsplan(tmp.path(), "run '" + Scenario("screw_near_pillar_sim.yaml") + "' --out '" + out.string() +
+  const auto r = RunSrsplan(tmp.path(), "run '" + PhysicsScenario("screw_near_pillar_sim.yaml") + "' --out '" + out.string() +
                                             "' --solvers kdl,srs --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(out);
+  const auto m = PhysicsMetrics(out);
   EXPECT_TRUE(m.at("simulation").at("srs").at("robot_scene_contacts").empty());
   const auto& kdl = m.at("simulation").at("kdl").at("robot_scene_contacts");
   ASSERT_FALSE(kdl.empty());
@@ -81,7 +81,7 @@ TEST(PhysicsRun, NearThePillarTheKdlElbowHitsItAndTheSrsArmStaysClear) {
 
 TEST(PhysicsRun, BadSimulateInputFailsNamingTheFieldAndLeavesNothingBehind) {
   ScopedTempDir tmp("physics_run_bad");
-  const std::string screw = ReadText(Scenario("screw_sim.yaml"));
+  const std::string screw = ReadText(PhysicsScenario("screw_sim.yaml"));
   // A gripper whose open fingers are 8 mm apart: narrower than the 10 mm head.
   std::string gripper = ReadText(SRSPLAN_SOURCE_DIR "/meshes/gripper_2f85/urdf/gripper_2f85.urdf");
   gripper = ReplaceOnce(gripper, "<origin xyz=\"0.0425 0 0\"", "<origin xyz=\"0.004 0 0\"");
@@ -101,7 +101,7 @@ TEST(PhysicsRun, BadSimulateInputFailsNamingTheFieldAndLeavesNothingBehind) {
       {"grip_effort", ReplaceOnce(screw, "grip_force_n: 40", "grip_force_n: 300"),
        "simulate.grip_force_n: expected a force in (0, 235] N (the finger joint's effort in gripper_2f85.urdf), got 300"},
       {"unknown", ReplaceOnce(screw, "  enabled: true\n", "  enabled: true\n  gravity: 1\n"), "simulate"},
-      {"circle", ReplaceOnce(ReadText(Scenario("circle.yaml")), "name: circle", "name: circle\nsimulate: {enabled: true}"),
+      {"circle", ReplaceOnce(ReadText(PhysicsScenario("circle.yaml")), "name: circle", "name: circle\nsimulate: {enabled: true}"),
        "screw tasks only"},
   };
   for (const auto& c : cases) {
@@ -122,7 +122,7 @@ TEST(PhysicsRun, ThePhysicsBenchmarkReadsTheScenariosSimulateSection) {
   ScopedTempDir tmp("physics_benchmark_simulate");
   const std::string robot = "../meshes/iiwa14/urdf/iiwa14.urdf";
   const std::string abs_robot = SRSPLAN_SOURCE_DIR "/meshes/iiwa14/urdf/iiwa14.urdf";
-  const std::string screw = ReplaceOnce(ReadText(Scenario("screw_sim.yaml")), robot, abs_robot);
+  const std::string screw = ReplaceOnce(ReadText(PhysicsScenario("screw_sim.yaml")), robot, abs_robot);
   WriteText(tmp / "grip.yaml", ReplaceOnce(screw, "grip_force_n: 40", "grip_force_n: 300"));
   WriteText(tmp / "step.yaml", ReplaceOnce(screw, "time_step_s: 0.001", "time_step_s: 0.01"));
   const auto grip = RunProgram(tmp.path(), SRSPLAN_PHYSICS_BENCHMARK, "'" + (tmp / "grip.yaml").string() + "'");

@@ -19,15 +19,15 @@ namespace {
 using srsplan::testing::Iiwa;
 using srsplan::testing::MeshesDir;
 
-const RobotGeometry& IiwaGeometry() {
+const RobotGeometry& ThreadIiwaGeometry() {
   static const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   return geometry;
 }
-const PartModel& Gripper() {
+const PartModel& ThreadGripper() {
   static const PartModel part = LoadPartModel(MeshesDir() + "/gripper_2f85/urdf/gripper_2f85.urdf");
   return part;
 }
-const PartModel& Bolt() {
+const PartModel& ThreadBolt() {
   static const PartModel part = LoadPartModel(MeshesDir() + "/m6_bolt/urdf/m6_bolt.urdf");
   return part;
 }
@@ -35,7 +35,7 @@ const PartModel& Bolt() {
 // The head's radius from the bolt's URDF: its widest cylinder.
 double HeadRadius() {
   double r = 0.0;
-  for (const auto& c : Bolt().links[2].collisions) {
+  for (const auto& c : ThreadBolt().links[2].collisions) {
     if (c.kind == PartCollision::Kind::kCylinder) r = std::max(r, c.dimensions_m.x());
   }
   return r;
@@ -43,13 +43,13 @@ double HeadRadius() {
 
 // The screw task's start joints (URDF convention), joint 7 near its lower limit so that a 270 deg
 // roll stays within its range.
-Eigen::VectorXd Start() {
+Eigen::VectorXd ThreadStart() {
   Eigen::VectorXd q(7);
   q << 0.527, -0.609, 0.0, 1.430, 0.0, -1.102, -2.9;
   return q;
 }
 
-Eigen::VectorXd SolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
+Eigen::VectorXd ThreadSolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
   Jacobian J;
   for (int it = 0; it < 100; ++it) {
     const Eigen::Isometry3d F = ForwardKinematics(Iiwa(), q);
@@ -76,25 +76,25 @@ struct Bench {
 std::unique_ptr<PhysicsWorld> BuildAtStart(const Bench& s) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &ThreadIiwaGeometry();
   spec.settings.friction = s.friction;
   spec.settings.gravity_m_s2 = s.gravity;
   GripperMount g;
-  g.part = Gripper();
+  g.part = ThreadGripper();
   g.grip_force_n = s.grip_n;
   spec.gripper = g;
   BoltMount b;
-  b.part = Bolt();
+  b.part = ThreadBolt();
   b.pitch_m = s.pitch_m;
   b.friction_torque_nm = s.thread_nm;
   b.seating_torque_nm = s.seating_nm;
   const Eigen::Isometry3d X_TC = g.part.links[static_cast<std::size_t>(g.part.LinkIndex(g.tcp_link))].X_PL;
-  b.X_WH = HoleFrameUnderTool(b.part, ForwardKinematics(Iiwa(), Start()) * X_TC);
+  b.X_WH = HoleFrameUnderTool(b.part, ForwardKinematics(Iiwa(), ThreadStart()) * X_TC);
   spec.bolt = b;
   auto built = PhysicsWorld::Build(spec);
   EXPECT_EQ(built.status, BuildStatus::kOk) << built.message;
   // The fingers start 1 mm short of the head (the pads touch a centred 10 mm head at 37.5 mm).
-  if (built.world) built.world->ResetRobot(Start(), 0.0365);
+  if (built.world) built.world->ResetRobot(ThreadStart(), 0.0365);
   return std::move(built.world);
 }
 
@@ -102,7 +102,7 @@ std::unique_ptr<PhysicsWorld> BuildAtStart(const Bench& s) {
 void Hold(PhysicsWorld& w, GripperCommand command, int steps) {
   w.CommandGripper(command);
   for (int i = 0; i < steps; ++i) {
-    w.SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+    w.SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
     w.Step();
   }
 }
@@ -122,13 +122,13 @@ TurnResult Turn(PhysicsWorld& w, double roll_deg, double descent_per_turn_m) {
   Hold(w, GripperCommand::kClose, 300);
   const double roll = roll_deg * M_PI / 180.0, rate = 1.18, ramp = 0.2, dt = w.settings().time_step_s;
   const int waypoints = std::max(4, static_cast<int>(roll_deg / 1.125));
-  const Eigen::Isometry3d X0 = ForwardKinematics(Iiwa(), Start());
-  std::vector<Eigen::VectorXd> wp{Start()};
+  const Eigen::Isometry3d X0 = ForwardKinematics(Iiwa(), ThreadStart());
+  std::vector<Eigen::VectorXd> wp{ThreadStart()};
   for (int i = 1; i <= waypoints; ++i) {
     const double u = static_cast<double>(i) / waypoints;
     Eigen::Isometry3d X = X0 * Eigen::AngleAxisd(u * roll, Eigen::Vector3d::UnitZ());
     X.translation() += X0.linear().col(2) * (u * descent_per_turn_m * roll / (2.0 * M_PI));
-    wp.push_back(SolvePose(X, wp.back()));
+    wp.push_back(ThreadSolvePose(X, wp.back()));
   }
   const double T = roll / rate + ramp, v = 1.0 / (T - ramp);
   TurnResult r;
@@ -202,7 +202,7 @@ TEST(PhysicsThread, PadsHoldBelowAndSlipAboveTwoMuFrStatically) {
         const double turn0 = w->bolt_turn_rad();
         for (int i = 0; i < 500; ++i) {
           w->ApplyBoltTorque(-factor * Capacity(s));  // into the hole
-          w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+          w->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
           w->Step();
         }
         const double turned_deg = -(w->bolt_turn_rad() - turn0) * 180.0 / M_PI;
@@ -263,7 +263,7 @@ TEST(PhysicsThread, AdvancePerTurnIsThePitchGrippedOrNotWhateverTheToolsDescent)
     const double slide0 = f->bolt_slide_m(), turn0 = f->bolt_turn_rad();
     for (int i = 0; i < 20000 && f->bolt_turn_rad() - turn0 > -2.0 * M_PI; ++i) {
       f->ApplyBoltTorque(-1.2 * s.thread_nm);
-      f->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+      f->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
       f->Step();
     }
     const double turns = -(f->bolt_turn_rad() - turn0) / (2.0 * M_PI);
@@ -281,7 +281,7 @@ TEST(PhysicsThread, AnAxialPushWithoutTorqueMovesTheBoltLessThanTenMicrometres) 
     double worst = 0.0;
     for (int i = 0; i < 1000; ++i) {
       w->ApplyBoltForce(force);
-      w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+      w->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
       w->Step();
       worst = std::max(worst, std::abs(w->bolt_slide_m() - slide0));
     }
@@ -300,7 +300,7 @@ TEST(PhysicsThread, NothingPassesTheSeatAndTheSeatedBoltTurnsOnlyAboveTheSeating
   double lowest = 0.0;
   for (int i = 0; i < 20000 && !w->bolt_seated(); ++i) {
     w->ApplyBoltTorque(-0.1);
-    w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+    w->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
     w->Step();
     lowest = std::min(lowest, w->bolt_slide_m());
   }
@@ -311,7 +311,7 @@ TEST(PhysicsThread, NothingPassesTheSeatAndTheSeatedBoltTurnsOnlyAboveTheSeating
     const double turn0 = w->bolt_turn_rad();
     for (int i = 0; i < steps; ++i) {
       w->ApplyBoltTorque(torque);
-      w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+      w->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
       w->Step();
       lowest = std::min(lowest, w->bolt_slide_m());
       EXPECT_NEAR(w->bolt_slide_m(), seat, 1e-9);

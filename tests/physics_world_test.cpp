@@ -16,21 +16,21 @@ namespace {
 using srsplan::testing::Iiwa;
 using srsplan::testing::MeshesDir;
 
-const RobotGeometry& IiwaGeometry() {
+const RobotGeometry& WorldIiwaGeometry() {
   static const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   return geometry;
 }
 
-PartModel Gripper() { return LoadPartModel(MeshesDir() + "/gripper_2f85/urdf/gripper_2f85.urdf"); }
-PartModel Bolt() { return LoadPartModel(MeshesDir() + "/m6_bolt/urdf/m6_bolt.urdf"); }
+PartModel WorldGripper() { return LoadPartModel(MeshesDir() + "/gripper_2f85/urdf/gripper_2f85.urdf"); }
+PartModel WorldBolt() { return LoadPartModel(MeshesDir() + "/m6_bolt/urdf/m6_bolt.urdf"); }
 GripperMount GripperAtFlange() {
   GripperMount g;
-  g.part = Gripper();
+  g.part = WorldGripper();
   return g;
 }
 BoltMount BoltInHole() {
   BoltMount b;
-  b.part = Bolt();
+  b.part = WorldBolt();
   return b;
 }
 
@@ -46,7 +46,7 @@ Eigen::Isometry3d TcpInFlange(const PartModel& gripper) {
 }
 
 // Joints putting the flange at X, by damped least squares from `seed` (iteration-capped).
-Eigen::VectorXd SolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
+Eigen::VectorXd WorldSolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
   Jacobian J;
   for (int it = 0; it < 100; ++it) {
     const Eigen::Isometry3d F = ForwardKinematics(Iiwa(), q);
@@ -90,7 +90,7 @@ TEST(PhysicsWorld, ModelCarriesTheUrdfInertialsWithTheFlangeFoldedIntoLinkSeven)
 TEST(PhysicsWorld, MultibodyLinkFramesMatchForwardKinematicsAtRandomConfigurations) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   spec.gripper = GripperAtFlange();
   auto world = BuildOrFail(spec);
   ASSERT_TRUE(world);
@@ -117,7 +117,7 @@ TEST(PhysicsWorld, MultibodyLinkFramesMatchForwardKinematicsAtRandomConfiguratio
 WorldSpec BoltOnlySpec(double friction_torque_nm) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   BoltMount bolt = BoltInHole();
   bolt.X_WH.translation() = Eigen::Vector3d(0.8, 0.0, 0.1);
   bolt.friction_torque_nm = friction_torque_nm;
@@ -167,7 +167,7 @@ TEST(PhysicsWorld, ThreadFrictionHoldsTheBoltBelowItsTorque) {
 TEST(PhysicsWorld, GrippedHeadTurnedByTheWristAdvancesTheBolt) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   spec.gripper = GripperAtFlange();
   const Eigen::VectorXd q0 = ScrewStart();
   spec.bolt = BoltInHole();
@@ -195,7 +195,7 @@ TEST(PhysicsWorld, GrippedHeadTurnedByTheWristAdvancesTheBolt) {
     const double u = k / 50.0;
     Eigen::Isometry3d X = X0 * Eigen::AngleAxisd(u * quarter, Eigen::Vector3d::UnitZ());
     X.translation() += X0.linear().col(2) * (u * spec.bolt->pitch_m / 4.0);
-    waypoints.push_back(SolvePose(X, waypoints.back()));
+    waypoints.push_back(WorldSolvePose(X, waypoints.back()));
   }
   const int steps = 1000;
   double max_penetration = 0.0;
@@ -221,7 +221,7 @@ TEST(PhysicsWorld, GrippedHeadTurnedByTheWristAdvancesTheBolt) {
 TEST(PhysicsWorld, ObstacleInTheElbowsPathIsReportedAsContact) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   // Swing joint 1 from 0 to 1 rad with the elbow bent; a box sits where the elbow passes at 0.5 rad.
   Eigen::VectorXd qa = Eigen::VectorXd::Zero(7), qb = Eigen::VectorXd::Zero(7);
   qa[1] = qb[1] = 0.6;
@@ -287,7 +287,7 @@ TEST(PhysicsWorld, DroppedBoltComesToRestOnThePlate) {
 TEST(PhysicsWorld, ClosedGripperHoldsTheBoltAgainstGravityForTwoSeconds) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   spec.gripper = GripperAtFlange();
   const Eigen::VectorXd q0 = ScrewStart();
   const Eigen::Isometry3d X_WT = ForwardKinematics(Iiwa(), q0) * TcpInFlange(spec.gripper->part);
@@ -318,7 +318,7 @@ TEST(PhysicsWorld, ClosedGripperHoldsTheBoltAgainstGravityForTwoSeconds) {
   // Lift the tool 20 mm in 1 s, then hold for 2 s.
   Eigen::Isometry3d X_up = ForwardKinematics(Iiwa(), q0);
   X_up.translation().z() += 0.02;
-  const Eigen::VectorXd q_up = SolvePose(X_up, q0);
+  const Eigen::VectorXd q_up = WorldSolvePose(X_up, q0);
   for (int i = 1; i <= 3000; ++i) {
     const double u = std::min(1.0, i / 1000.0);
     world->SetJointTargets(q0 + u * (q_up - q0), i <= 1000 ? Eigen::VectorXd(q_up - q0) : zero);
@@ -333,7 +333,7 @@ TEST(PhysicsWorld, ClosedGripperHoldsTheBoltAgainstGravityForTwoSeconds) {
 TEST(PhysicsWorld, RobotTracksAJointTrajectoryWithinOneCentiradian) {
   WorldSpec spec;
   spec.robot = &Iiwa();
-  spec.geometry = &IiwaGeometry();
+  spec.geometry = &WorldIiwaGeometry();
   spec.gripper = GripperAtFlange();
   auto world = BuildOrFail(spec);
   ASSERT_TRUE(world);

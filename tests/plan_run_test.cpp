@@ -26,7 +26,7 @@ using testing::ReadText;
 using testing::RunSrsplan;
 using testing::ScopedTempDir;
 
-std::string Scenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+std::string PlanScenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
 
 // Rows of a CSV with a header, as numbers where they parse (the rest as NaN).
 std::vector<std::vector<double>> Rows(const fs::path& file, std::vector<std::string>* header = nullptr) {
@@ -54,7 +54,7 @@ std::vector<std::vector<double>> Rows(const fs::path& file, std::vector<std::str
 TEST(PlanRun, WritesTheSharedResultsWithTheClearanceStepsCheckOfItsPath) {
   ScopedTempDir tmp("plan_run");
   const fs::path out = tmp / "out";
-  const auto r = RunSrsplan(tmp.path(), "run '" + Scenario("plan_wipe_plane") + "' --out '" + out.string() +
+  const auto r = RunSrsplan(tmp.path(), "run '" + PlanScenario("plan_wipe_plane") + "' --out '" + out.string() +
                                             "' --set task.projections=[srs] --set outputs.plots=false --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto m = nlohmann::json::parse(ReadText(out / "metrics.json"));
@@ -100,7 +100,7 @@ TEST(PlanRun, AnExistingResultsFolderIsRefusedBeforePlanning) {
   // The goal moved into the box: planning would refuse it (task.goal_joints: in collision); the folder is
   // refused first.
   const std::string text = testing::ReplaceOnce(
-      testing::ReplaceOnce(ReadText(Scenario("plan_wipe_plane")), "position_m: [0.6, 0.0, 0.15]", "position_m: [0.6, 0.35, 0.15]"),
+      testing::ReplaceOnce(ReadText(PlanScenario("plan_wipe_plane")), "position_m: [0.6, 0.0, 0.15]", "position_m: [0.6, 0.35, 0.15]"),
       "../meshes", std::string(SRSPLAN_SOURCE_DIR) + "/meshes");
   const fs::path file = tmp / "goal_in_box.yaml";
   testing::WriteText(file, text);
@@ -125,11 +125,11 @@ TEST(PlanRun, AnExistingResultsFolderIsRefusedBeforePlanning) {
 TEST(PlanRun, SimulateOnAPlanIsAnError) {
   ScopedTempDir tmp("plan_run");
   const fs::path out = tmp / "out";
-  auto r = RunSrsplan(tmp.path(), "run '" + Scenario("plan_insert_line") + "' --out '" + out.string() + "' --simulate --quiet");
+  auto r = RunSrsplan(tmp.path(), "run '" + PlanScenario("plan_insert_line") + "' --out '" + out.string() + "' --simulate --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("plan_insert_line.yaml: task.kind: the physics world plays screw tasks only"), std::string::npos)
       << r.err;
-  r = RunSrsplan(tmp.path(), "run '" + Scenario("plan_insert_line") + "' --out '" + out.string() +
+  r = RunSrsplan(tmp.path(), "run '" + PlanScenario("plan_insert_line") + "' --out '" + out.string() +
                                  "' --set simulate.enabled=true --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("plan_insert_line.yaml: simulate.enabled: the physics world plays screw tasks only"),
@@ -142,14 +142,14 @@ TEST(PlanRun, APlanThatFindsNothingExitsFourWithItsResultsAndMaxIterationsIsHono
   ScopedTempDir tmp("plan_run");
   const fs::path out = tmp / "out";
   const std::string once = " --set task.max_iterations=1 --set task.projections=[srs]";
-  auto r = RunSrsplan(tmp.path(), "run '" + Scenario("plan_carry_upright") + "' --out '" + out.string() + "'" + once + " --quiet");
+  auto r = RunSrsplan(tmp.path(), "run '" + PlanScenario("plan_carry_upright") + "' --out '" + out.string() + "'" + once + " --quiet");
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << "a warning names the staging folder: " << r.err;
   const auto m = nlohmann::json::parse(ReadText(out / "metrics.json"));
   EXPECT_EQ(m.at("solvers").at("srs").at("status"), "not_solved");
   EXPECT_EQ(m.at("max_iterations").get<int>(), 1);
   const fs::path json = tmp / "bench.json";
-  r = RunSrsplan(tmp.path(), "bench plan '" + Scenario("plan_carry_upright") + "' --runs 3 --quiet --json '" +
+  r = RunSrsplan(tmp.path(), "bench plan '" + PlanScenario("plan_carry_upright") + "' --runs 3 --quiet --json '" +
                                  json.string() + "'" + once);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto b = nlohmann::json::parse(ReadText(json));
@@ -162,7 +162,7 @@ TEST(PlanRun, APlanThatFindsNothingExitsFourWithItsResultsAndMaxIterationsIsHono
 std::pair<double, double> RunAndBenchLengths(const fs::path& dir, const std::string& keys) {
   static int call = 0;
   const fs::path out = dir / ("run_" + std::to_string(call)), json = dir / ("bench_" + std::to_string(call++) + ".json");
-  const std::string file = Scenario("plan_carry_upright");
+  const std::string file = PlanScenario("plan_carry_upright");
   const std::string all = keys + " --set task.projections=[srs] --quiet";
   auto r = RunSrsplan(dir, "run '" + file + "' --out '" + out.string() + "' --set outputs.plots=false" + all);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -195,7 +195,7 @@ TEST(PlanRun, BenchPlanPlansTheRunsRequestTheSamePathForTheSameSeedMarginAndSimp
 
 TEST(PlanRun, BenchPlanChecksItsFlagsAsTheFileChecksItsKeys) {
   ScopedTempDir tmp("plan_run");
-  const std::string file = Scenario("plan_insert_line");
+  const std::string file = PlanScenario("plan_insert_line");
   // --time-limit stands for task.time_limit_s: the same message after the name.
   for (const char* value : {"0", "-1", "nan"}) {
     SCOPED_TRACE(value);

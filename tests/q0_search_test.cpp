@@ -22,7 +22,7 @@ using srsplan::testing::Iiwa;
 
 // The paper's circle start and a wall beside the elbow (as scenarios/circle_near_wall.yaml), 2 short
 // cycles.
-struct WallCase {
+struct Q0WallCase {
   Eigen::VectorXd q_init{Eigen::VectorXd(7)};
   CartesianPath path;
   RobotGeometry geometry;
@@ -30,7 +30,7 @@ struct WallCase {
   IkOptions ik;
   SolverConfig config;
 
-  explicit WallCase(double wall_y) : geometry(RobotGeometry::FromModel(Iiwa())) {
+  explicit Q0WallCase(double wall_y) : geometry(RobotGeometry::FromModel(Iiwa())) {
     q_init << 0.526, -0.609, 0, 1.431, 0, -1.102, 0.526;
     CircleTask circle;
     circle.radius_m = 0.14;
@@ -77,7 +77,7 @@ struct WallCase {
 TEST(Q0Search, NeverLowersTheMinimumClearanceAndKeepsThePathDriftFree) {
   for (const double wall_y : {0.07, 0.1, 0.4}) {
     SCOPED_TRACE("wall at y = " + std::to_string(wall_y));
-    const WallCase setup(wall_y);
+    const Q0WallCase setup(wall_y);
     Q0SearchOptions options;
     options.coarse_samples = 12;
     options.refine_steps = 6;
@@ -99,7 +99,7 @@ TEST(Q0Search, NeverLowersTheMinimumClearanceAndKeepsThePathDriftFree) {
 }
 
 TEST(Q0Search, TurnsTheElbowAwayFromAWallItWouldHit) {
-  const WallCase setup(0.07);
+  const Q0WallCase setup(0.07);
   const Q0SearchResult found = SearchQ0ForClearance(setup.config, Iiwa(), setup.path, setup.q_init, setup.ik, *setup.world);
   EXPECT_LT(found.baseline_min_clearance_m, 0.0) << "q0 = 0 keeps the elbow above the tool, into the wall";
   EXPECT_TRUE(found.improved);

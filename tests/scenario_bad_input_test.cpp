@@ -20,7 +20,7 @@ using srsplan::testing::ReadText;
 using srsplan::testing::RunSrsplan;
 using srsplan::testing::ScopedTempDir;
 
-std::string Scenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+std::string BadInputScenario(const std::string& name) { return std::string(SRSPLAN_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
 
 TEST(BadInput, EveryOneNamesTheFileAndTheFieldAndLeavesNothingBehind) {
   ScopedTempDir tmp("bad_input");
@@ -48,16 +48,16 @@ TEST(BadInput, EveryOneNamesTheFileAndTheFieldAndLeavesNothingBehind) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.set);
     const fs::path out = tmp / "out";
-    const auto r = RunSrsplan(tmp.path(), "run '" + Scenario(c.scenario) + "' --out '" + out.string() + "' --set '" + c.set + "'");
+    const auto r = RunSrsplan(tmp.path(), "run '" + BadInputScenario(c.scenario) + "' --out '" + out.string() + "' --set '" + c.set + "'");
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_EQ(r.err, "srsplan: error: " + Scenario(c.scenario) + ": " + c.message + "\n");
+    EXPECT_EQ(r.err, "srsplan: error: " + BadInputScenario(c.scenario) + ": " + c.message + "\n");
     EXPECT_FALSE(fs::exists(out));
   }
 }
 
 TEST(BadInput, AFileWithoutItsTaskOrWithBytesThatAreNotUtf8NamesTheField) {
   ScopedTempDir tmp("bad_input");
-  const std::string circle = srsplan::testing::ReplaceOnce(ReadText(Scenario("circle")), "../meshes",
+  const std::string circle = srsplan::testing::ReplaceOnce(ReadText(BadInputScenario("circle")), "../meshes",
                                                            std::string(SRSPLAN_SOURCE_DIR) + "/meshes");
   const fs::path no_task = tmp / "no_task.yaml";
   srsplan::testing::WriteText(no_task, circle.substr(0, circle.find("task:")));
@@ -86,7 +86,7 @@ TEST(BadInput, DirectionsAreNormalisedWithoutOverflow) {
   // overflowed to infinity and the axis vanished).
   LoadOptions options;
   options.set = {"task.constraint.axis=[0,1e6,-1]"};
-  const auto plan = LoadScenarioPlan(Scenario("plan_carry_upright"), options);
+  const auto plan = LoadScenarioPlan(BadInputScenario("plan_carry_upright"), options);
   const Eigen::Vector3d axis = *plan.runs.front().spec.plan->request.constraint.axis_B;
   EXPECT_NEAR(axis.norm(), 1.0, 1e-15);
   EXPECT_NEAR(axis.y(), 1.0 / std::sqrt(1.0 + 1e-12), 1e-15);

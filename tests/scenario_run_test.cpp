@@ -29,12 +29,12 @@ using srsplan::testing::ReadText;
 using srsplan::testing::ScopedTempDir;
 using srsplan::testing::WriteText;
 
-std::string Scenario(const std::string& name) { return SRSPLAN_SOURCE_DIR "/scenarios/" + name; }
+std::string RunScenario(const std::string& name) { return SRSPLAN_SOURCE_DIR "/scenarios/" + name; }
 
 using Cli = srsplan::testing::CliRun;
 using srsplan::testing::RunSrsplan;
 
-nlohmann::json Metrics(const fs::path& dir) { return nlohmann::json::parse(ReadText(dir / "metrics.json")); }
+nlohmann::json RunMetrics(const fs::path& dir) { return nlohmann::json::parse(ReadText(dir / "metrics.json")); }
 
 std::size_t Lines(const fs::path& file) {
   const std::string text = ReadText(file);
@@ -47,7 +47,7 @@ std::size_t Lines(const fs::path& file) {
 // motion step.
 srsplan::testing::PathClearance OracleClearance(const std::string& scenario, const fs::path& out,
                                                 const std::string& label, bool motions) {
-  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(Scenario(scenario));
+  const scenario::ScenarioPlan plan = scenario::LoadScenarioPlan(RunScenario(scenario));
   const scenario::Scenario& s = plan.runs.front();
   EXPECT_TRUE(s.spec.scene.has_value());
   EXPECT_EQ(s.spec.scene->world.model, CollisionModel::kCapsules) << "the oracle knows capsules only";
@@ -65,12 +65,12 @@ void ExpectDriftResult(const std::string& scenario) {
   const fs::path out = tmp / "out";
   // TRAC-IK on one thread with a work cap and a time budget it never reaches (Speed returns at its first
   // solution): the machine's load cannot change an answer, so the verdict cannot depend on it.
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario(scenario) + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario(scenario) + "' --out '" + out.string() +
                                            "' --set outputs.plots=false --set solvers.tracik.workers=1"
                                            " --set solvers.tracik.timeout_ms=600000 --set solvers.tracik.max_work=20000");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "no progress or warnings when stderr is not a terminal";
-  const nlohmann::json m = Metrics(out);
+  const nlohmann::json m = RunMetrics(out);
   const auto& solvers = m.at("solvers");
   for (const char* label : {"srs", "srs_exact"}) {
     SCOPED_TRACE(label);
@@ -105,7 +105,7 @@ TEST(ScenarioRun, SquareSrsReturnsToItsStartWhileKdlAndTracIkDrift) { ExpectDrif
 TEST(ScenarioRun, ToleranceSweepKeepsSrsDriftFreeAtEveryTolerance) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "sweep";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("tolerance_sweep.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("tolerance_sweep.yaml") + "' --out '" + out.string() +
                                            "' --set outputs.plots=false");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
@@ -135,11 +135,11 @@ const std::string kShortScrew =
 TEST(ScenarioRun, ScrewingMovesTheSrsElbowAtMostOneMillimetre) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "screw";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("screw.yaml") + "' --out '" + out.string() +
                                            "'" + kShortScrew);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   EXPECT_EQ(m.at("points").get<int>(), 210);
   EXPECT_TRUE(m.at("solvers").at("srs").at("final_drift_rad").is_null()) << "an open path has no drift";
   const double srs = m.at("solvers").at("srs").at("elbow_max_displacement_mm");
@@ -155,11 +155,11 @@ TEST(ScenarioRun, ScrewingMovesTheSrsElbowAtMostOneMillimetre) {
 TEST(ScenarioRun, ManipulabilitySrsAboveKdlWithPlots) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "manip";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("manipulability.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("manipulability.yaml") + "' --out '" + out.string() +
                                            "' --solvers kdl,srs");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   ASSERT_EQ(m.at("solvers").size(), 2u);
   const double srs = m.at("solvers").at("srs").at("w_avg"), kdl = m.at("solvers").at("kdl").at("w_avg");
   EXPECT_GT(srs, kdl);
@@ -177,7 +177,7 @@ TEST(ScenarioRun, ManipulabilitySrsAboveKdlWithPlots) {
 TEST(ScenarioRun, WithoutGnuplotTheRunSucceedsWithOneWarning) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "circle";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("circle.yaml") + "' --out '" + out.string() +
                                            "' --solvers kdl --set task.cycles=2",
                            "PATH='" + (tmp / "empty_bin").string() + "' ");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -190,7 +190,7 @@ TEST(ScenarioRun, WithoutGnuplotTheRunSucceedsWithOneWarning) {
 TEST(ScenarioRun, AnExistingResultsFolderIsReplacedOnlyWithForceAndOnlyOnSuccess) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "out";
-  const std::string base = "run '" + Scenario("circle.yaml") + "' --out '" + out.string() +
+  const std::string base = "run '" + RunScenario("circle.yaml") + "' --out '" + out.string() +
                            "' --set task.cycles=1 --set outputs.plots=false";
   ASSERT_EQ(RunSrsplan(tmp.path(), base + " --solvers kdl").exit_code, 0);
   const std::string first = ReadText(out / "metrics.json");
@@ -206,7 +206,7 @@ TEST(ScenarioRun, AnExistingResultsFolderIsReplacedOnlyWithForceAndOnlyOnSuccess
 
   r = RunSrsplan(tmp.path(), base + " --solvers srs --force");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   EXPECT_TRUE(m.at("solvers").contains("srs"));
   EXPECT_FALSE(m.at("solvers").contains("kdl"));
   std::vector<std::string> entries;
@@ -262,11 +262,11 @@ TEST(ScenarioRun, BadScenarioFilesFailWithTheirMessageAndLeaveNothingBehind) {
 TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "pillar";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("screw_near_pillar.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("screw_near_pillar.yaml") + "' --out '" + out.string() +
                                            "'" + kShortScrew);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   const auto& srs = m.at("solvers").at("srs");
   EXPECT_EQ(srs.at("collision_points").get<int>(), 0);
   EXPECT_TRUE(srs.at("first_collision").is_null());
@@ -304,12 +304,12 @@ TEST(ScenarioRun, ScrewNearPillarSrsStaysClearWhileKdlAndTracIkHitThePillar) {
 TEST(ScenarioRun, CircleNearWallQ0AutoClearsTheWallWithoutDrift) {
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "wall";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("circle_near_wall.yaml") + "' --out '" + out.string() +
                                            "' --set outputs.plots=false --set task.cycles=3 --solvers srs,srs_auto,kdl,tracik"
                                            " --set 'solvers.tracik={timeout_ms: 600000, max_work: 300, workers: 1}'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::printf("%s", r.out.c_str());
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   const auto& srs = m.at("solvers").at("srs");
   const auto& automatic = m.at("solvers").at("srs_auto");
   // KDL's and TRAC-IK's arms reach the wall too (the upper arm, once per cycle), and drift.
@@ -352,7 +352,7 @@ TEST(ScenarioRun, AnArmSrsOnlyWithinAToleranceIsRefinedDriftFreeAndItsElbowCheck
   ScopedTempDir tmp("scenario_run");
   const fs::path out = tmp / "offset";
   const std::string urdf = SRSPLAN_SOURCE_DIR "/tests/data/iiwa14_offset.urdf";
-  const Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle_near_wall.yaml") + "' --out '" + out.string() +
+  const Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("circle_near_wall.yaml") + "' --out '" + out.string() +
                                            "' --set outputs.plots=false --set task.cycles=2 --set task.points_per_cycle=40"
                                            " --set 'robot.urdf=" + urdf + "' --set robot.srs_tolerance_mm=0.5"
                                            " --set 'solvers.plain={solver: srs_exact, refine_on_model: false}'"
@@ -363,7 +363,7 @@ TEST(ScenarioRun, AnArmSrsOnlyWithinAToleranceIsRefinedDriftFreeAndItsElbowCheck
   EXPECT_NE(r.out.find("refined on the URDF's kinematics (srs): strict errors up to the tolerance (1e-06 m)"),
             std::string::npos) << r.out;
   EXPECT_NE(r.out.find("not refined (plain): strict errors up to about 1.827 mm"), std::string::npos) << r.out;
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   const auto& robot = m.at("robot");
   EXPECT_DOUBLE_EQ(robot.at("srs_tolerance_mm").get<double>(), 0.5);
   EXPECT_NEAR(robot.at("srs_offsets_mm").at("wrist").get<double>(), 0.436, 0.001);
@@ -449,7 +449,7 @@ TEST(ScenarioRun, ASceneFileIsSharedAndItsMeshesResolveAgainstIt) {
   const fs::path out = tmp / "out";
   const Cli r = RunSrsplan(tmp.path(), "run '" + (tmp / "run.yaml").string() + "' --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto m = Metrics(out);
+  const auto m = RunMetrics(out);
   ASSERT_EQ(m.at("scene").at("obstacles").size(), 2u);
   EXPECT_EQ(m["scene"]["obstacles"][1].at("mesh_file").get<std::string>(), (tmp / "shared/parts/tri.dae").string());
   EXPECT_EQ(m.at("solvers").at("srs").at("collision_points").get<int>(), 0);
@@ -475,7 +475,7 @@ TEST(ScenarioRun, EveryRegisteredSolverNameRoundTripsIntoMetrics) {
   const fs::path out = tmp / "out";
   const Cli r = RunSrsplan(tmp.path(), "run '" + (tmp / "names.yaml").string() + "' --out '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto names = Metrics(out).at("solver_names");
+  const auto names = RunMetrics(out).at("solver_names");
   for (const std::string& name : SolverNames()) EXPECT_EQ(names.at(name).get<std::string>(), name);
   EXPECT_EQ(names.at("both").get<std::string>(), "srs_exact_fallback");
   EXPECT_EQ(names.at("plain").get<std::string>(), "srs");
@@ -483,7 +483,7 @@ TEST(ScenarioRun, EveryRegisteredSolverNameRoundTripsIntoMetrics) {
 
 TEST(ScenarioRun, CommandLineMistakes) {
   ScopedTempDir tmp("scenario_run");
-  Cli r = RunSrsplan(tmp.path(), "run '" + Scenario("circle.yaml") + "' --out '" + (tmp / "o").string() + "' --solvers fancy");
+  Cli r = RunSrsplan(tmp.path(), "run '" + RunScenario("circle.yaml") + "' --out '" + (tmp / "o").string() + "' --solvers fancy");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--solvers: 'fancy' is neither a solver of"), std::string::npos) << r.err;
   r = RunSrsplan(tmp.path(), "run '" + (tmp / "nothing.yaml").string() + "'");

@@ -38,7 +38,7 @@ RobotModel Probe(const std::string& geometry_xml, const std::string& origin = "0
   return RobotModel::FromUrdfString(xml, "probe.urdf", "/tmp");
 }
 
-Obstacle Box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& p,
+Obstacle WorldBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& p,
              const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
   Obstacle o;
   o.name = name;
@@ -66,7 +66,7 @@ Obstacle Plane(const std::string& name, const Eigen::Isometry3d& X) {
   return o;
 }
 
-CollisionWorldOptions Options(CollisionModel model) {
+CollisionWorldOptions WorldOptions(CollisionModel model) {
   CollisionWorldOptions o;
   o.model = model;
   o.self_collision.samples = 200;
@@ -81,7 +81,7 @@ ClearanceResult Query(const CollisionWorld& world, const Eigen::VectorXd& q, Col
   return r;
 }
 
-double BoxSd(const Obstacle& box, const Eigen::Vector3d& p) {
+double WorldBoxSd(const Obstacle& box, const Eigen::Vector3d& p) {
   return PointBoxSignedDistance(box.X_BO.inverse() * p, 0.5 * box.size_m);
 }
 
@@ -90,12 +90,12 @@ double BoxSd(const Obstacle& box, const Eigen::Vector3d& p) {
 TEST(CollisionWorld, BoxLinkToBoxObstacleFaceAndEdgeByHand) {
   const RobotModel probe = Probe(R"(<box size="0.2 0.2 0.2"/>)");
   const RobotGeometry geometry = RobotGeometry::FromModel(probe);
-  const Obstacle link_box = Box("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
+  const Obstacle link_box = WorldBox("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
   // Face to face: obstacle 0.2 x 0.4 x 0.6 centred at x = 1.0: gap 1.0 - 0.1 - 0.6 = 0.3.
   // Edge to face: a cube turned 45 deg about z with its vertical edge towards the link:
   // gap 1.2 - 0.1 sqrt(2) - 0.6.
-  const Obstacle face = Box("face", {0.2, 0.4, 0.6}, {1.0, 0.0, 0.0});
-  const Obstacle edge = Box("edge", {0.2, 0.2, 0.2}, {1.2, 0.0, 0.05},
+  const Obstacle face = WorldBox("face", {0.2, 0.4, 0.6}, {1.0, 0.0, 0.0});
+  const Obstacle edge = WorldBox("edge", {0.2, 0.2, 0.2}, {1.2, 0.0, 0.05},
                             Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix());
   struct Case {
     Obstacle obstacle;
@@ -104,14 +104,14 @@ TEST(CollisionWorld, BoxLinkToBoxObstacleFaceAndEdgeByHand) {
   for (const Case& c : {Case{face, 0.3}, Case{edge, 0.6 - 0.1 * std::sqrt(2.0)}}) {
     for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
       SCOPED_TRACE(c.obstacle.name + " " + to_string(model));
-      const CollisionWorld world(probe, geometry, {c.obstacle}, Options(model));
+      const CollisionWorld world(probe, geometry, {c.obstacle}, WorldOptions(model));
       const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), model);
       ASSERT_EQ(r.links.size(), 1u);
       EXPECT_NEAR(r.min_clearance_m, c.expected, 1e-9);
       EXPECT_NEAR(r.links[0].distance_m, c.expected, 1e-9);
       EXPECT_EQ(r.closest_obstacle, 0);
-      EXPECT_NEAR(BoxSd(link_box, r.links[0].p_link_B), 0.0, 1e-9);
-      EXPECT_NEAR(BoxSd(c.obstacle, r.links[0].p_obstacle_B), 0.0, 1e-9);
+      EXPECT_NEAR(WorldBoxSd(link_box, r.links[0].p_link_B), 0.0, 1e-9);
+      EXPECT_NEAR(WorldBoxSd(c.obstacle, r.links[0].p_obstacle_B), 0.0, 1e-9);
       EXPECT_NEAR((r.links[0].p_link_B - r.links[0].p_obstacle_B).norm(), c.expected, 1e-9);
       EXPECT_FALSE(r.collision);
     }
@@ -121,13 +121,13 @@ TEST(CollisionWorld, BoxLinkToBoxObstacleFaceAndEdgeByHand) {
 TEST(CollisionWorld, SphereObstacleToBoxLinkCornerByHand) {
   const RobotModel probe = Probe(R"(<box size="0.2 0.2 0.2"/>)");
   const RobotGeometry geometry = RobotGeometry::FromModel(probe);
-  const Obstacle link_box = Box("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
+  const Obstacle link_box = WorldBox("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
   // Nearest box point is the corner (0.6, 0.1, 0.1): distance |(0.2, 0.2, 0.15)| - 0.05.
   const Eigen::Vector3d c(0.8, 0.3, 0.25);
   const double expected = std::sqrt(0.04 + 0.04 + 0.0225) - 0.05;
   for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
     SCOPED_TRACE(to_string(model));
-    const CollisionWorld world(probe, geometry, {Sphere("ball", 0.05, c)}, Options(model));
+    const CollisionWorld world(probe, geometry, {Sphere("ball", 0.05, c)}, WorldOptions(model));
     const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), model);
     EXPECT_NEAR(r.links[0].distance_m, expected, 1e-9);
     EXPECT_NEAR((r.links[0].p_link_B - Eigen::Vector3d(0.6, 0.1, 0.1)).norm(), 0.0, 1e-9);
@@ -145,7 +145,7 @@ TEST(CollisionWorld, CapsuleLinkToPlaneByHandAndTheTurnOfTheJoint) {
   X.translation() = Eigen::Vector3d(0, 0, 0.1);
   X.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::Vector3d n = X.linear().col(2);
-  const CollisionWorld world(probe, geometry, {Plane("table", X)}, Options(CollisionModel::kCapsules));
+  const CollisionWorld world(probe, geometry, {Plane("table", X)}, WorldOptions(CollisionModel::kCapsules));
   for (double q1 : {0.0, 0.7, -2.0}) {
     SCOPED_TRACE(q1);
     const Eigen::Matrix3d Rz = Eigen::AngleAxisd(q1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -160,12 +160,12 @@ TEST(CollisionWorld, CapsuleLinkToPlaneByHandAndTheTurnOfTheJoint) {
 TEST(CollisionWorld, PenetrationDepthsByHandInEveryModel) {
   const RobotModel probe = Probe(R"(<box size="0.2 0.2 0.2"/>)");
   const RobotGeometry geometry = RobotGeometry::FromModel(probe);
-  const Obstacle link_box = Box("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
+  const Obstacle link_box = WorldBox("link", {0.2, 0.2, 0.2}, {0.5, 0, 0});
   // Obstacle cube overlapping the link's +x face by 0.03 (offset in y and z so the overlap is a face).
-  const Obstacle sunk = Box("sunk", {0.2, 0.2, 0.2}, {0.67, 0.02, -0.01});
+  const Obstacle sunk = WorldBox("sunk", {0.2, 0.2, 0.2}, {0.67, 0.02, -0.01});
   for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
     SCOPED_TRACE(to_string(model));
-    const CollisionWorld world(probe, geometry, {sunk}, Options(model));
+    const CollisionWorld world(probe, geometry, {sunk}, WorldOptions(model));
     const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), model);
     EXPECT_NEAR(r.links[0].distance_m, -0.03, 1e-6);
     EXPECT_TRUE(r.obstacle_collision);
@@ -173,16 +173,16 @@ TEST(CollisionWorld, PenetrationDepthsByHandInEveryModel) {
     EXPECT_NEAR(r.penetration_depth_m, 0.03, 1e-6);
     // The separating translation of the link is -0.03 along x.
     EXPECT_NEAR((r.links[0].p_obstacle_B - r.links[0].p_link_B - Eigen::Vector3d(-0.03, 0, 0)).norm(), 0.0, 1e-6);
-    EXPECT_NEAR(BoxSd(sunk, r.links[0].p_obstacle_B), 0.0, 1e-6);
+    EXPECT_NEAR(WorldBoxSd(sunk, r.links[0].p_obstacle_B), 0.0, 1e-6);
   }
   // A sphere whose centre is 0.02 beyond the link's +x face with radius 0.05: depth 0.03.
   const Obstacle ball = Sphere("ball", 0.05, {0.62, 0.0, 0.03});
   for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
     SCOPED_TRACE("ball " + to_string(model));
-    const CollisionWorld world(probe, geometry, {ball}, Options(model));
+    const CollisionWorld world(probe, geometry, {ball}, WorldOptions(model));
     const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), model);
     EXPECT_NEAR(r.links[0].distance_m, -0.03, 1e-6);
-    EXPECT_NEAR(BoxSd(link_box, r.links[0].p_link_B), 0.0, 1e-6);
+    EXPECT_NEAR(WorldBoxSd(link_box, r.links[0].p_link_B), 0.0, 1e-6);
   }
 }
 
@@ -193,7 +193,7 @@ TEST(CollisionWorld, PenetrationDepthsByHandInEveryModel) {
 TEST(CollisionWorld, TheMarginMakesACollisionJustAboveTheHandDistanceAndNotJustBelow) {
   const RobotModel probe = Probe(R"(<box size="0.2 0.2 0.2"/>)");
   const RobotGeometry geometry = RobotGeometry::FromModel(probe);
-  const Obstacle face = Box("face", {0.2, 0.4, 0.6}, {1.0, 0.0, 0.0});
+  const Obstacle face = WorldBox("face", {0.2, 0.4, 0.6}, {1.0, 0.0, 0.0});
   const Obstacle ball = Sphere("ball", 0.05, {0.5, 0.0, 0.45});
   const Capsule& cap = geometry.link(0).capsule;
   const double ball_gap = srsplan::testing::PointSegmentDistance(ball.X_BO.translation(), cap.a_m, cap.b_m) -
@@ -208,7 +208,7 @@ TEST(CollisionWorld, TheMarginMakesACollisionJustAboveTheHandDistanceAndNotJustB
                         Case{CollisionModel::kCapsules, ball, ball_gap}}) {
     for (const double delta : {-1e-6, 1e-6}) {
       SCOPED_TRACE(to_string(c.model) + " margin = distance " + (delta > 0 ? "+" : "-") + " 1e-6");
-      CollisionWorldOptions options = Options(c.model);
+      CollisionWorldOptions options = WorldOptions(c.model);
       options.clearance_margin_m = c.distance + delta;
       const CollisionWorld world(probe, geometry, {c.obstacle}, options);
       const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(1), c.model);
@@ -247,7 +247,7 @@ TEST(CollisionWorld, SelfDistanceByHandAndTheMarginDecidesTheSelfCollision) {
   ASSERT_EQ(geometry.num_links(), 3);
   for (CollisionModel model : {CollisionModel::kConvex, CollisionModel::kMesh}) {
     for (const double q1 : {0.0, 0.3, 0.78, -2.0}) {
-      CollisionWorldOptions options = Options(model);
+      CollisionWorldOptions options = WorldOptions(model);
       options.self_collision.samples = 0;  // every pair but neighbours checked
       const CollisionWorld plain(probe, geometry, {}, options);
       const Eigen::Vector2d q(q1, 0.0);
@@ -285,7 +285,7 @@ TEST(CollisionWorld, SelfPairSamplingCountsTheMarginByHand) {
   for (const Case& c : {Case{0.25, PairCheck::kNeverColliding}, Case{0.28, PairCheck::kChecked},
                         Case{0.31, PairCheck::kAlwaysColliding}}) {
     SCOPED_TRACE("margin " + std::to_string(c.margin));
-    CollisionWorldOptions options = Options(CollisionModel::kConvex);
+    CollisionWorldOptions options = WorldOptions(CollisionModel::kConvex);
     options.self_collision.samples = samples;
     options.clearance_margin_m = c.margin;
     const CollisionWorld world(probe, geometry, {}, options);
@@ -329,7 +329,7 @@ TEST(CollisionWorld, BroadphasePerLinkMinimumEqualsBruteForceOverEveryObstacle) 
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   const std::vector<Obstacle> scene = RandomScene(rng, 9);
   for (CollisionModel model : kModels) {
-    CollisionWorldOptions options = Options(model);
+    CollisionWorldOptions options = WorldOptions(model);
     options.self_collision.enabled = false;
     const CollisionWorld world(Iiwa(), geometry, scene, options);
     // Brute force: one world per obstacle (no tree pruning), the minimum taken here.
@@ -365,10 +365,10 @@ TEST(CollisionWorld, BroadphasePerLinkMinimumEqualsBruteForceOverEveryObstacle) 
 // no other link.
 TEST(CollisionWorld, AHandBuiltConfigurationTouchingAnObstacleIsACollisionOfTheRightLink) {
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
-  const Obstacle block = Box("block", {0.1, 0.1, 0.1}, {0.113, 0.0, 0.88});
+  const Obstacle block = WorldBox("block", {0.1, 0.1, 0.1}, {0.113, 0.0, 0.88});
   for (CollisionModel model : kModels) {
     SCOPED_TRACE(to_string(model));
-    const CollisionWorld world(Iiwa(), geometry, {block}, Options(model));
+    const CollisionWorld world(Iiwa(), geometry, {block}, WorldOptions(model));
     const ClearanceResult r = Query(world, Eigen::VectorXd::Zero(7), model);
     EXPECT_TRUE(r.collision);
     EXPECT_TRUE(r.obstacle_collision);
@@ -387,7 +387,7 @@ TEST(CollisionWorld, AHandBuiltConfigurationTouchingAnObstacleIsACollisionOfTheR
 
 TEST(CollisionWorld, SelfCollisionSkipsAdjacentLinksAndChecksAPairThatCanCollide) {
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
-  CollisionWorldOptions options = Options(CollisionModel::kCapsules);
+  CollisionWorldOptions options = WorldOptions(CollisionModel::kCapsules);
   options.self_collision.samples = 2000;
   const CollisionWorld world(Iiwa(), geometry, {}, options);
   const SelfCollisionMatrix& m = world.self_collision();
@@ -431,7 +431,7 @@ TEST(CollisionWorld, SelfCollisionSkipsAdjacentLinksAndChecksAPairThatCanCollide
 
 TEST(CollisionWorld, SelfCollisionPairsCanBeSkippedOrForcedByName) {
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
-  CollisionWorldOptions options = Options(CollisionModel::kCapsules);
+  CollisionWorldOptions options = WorldOptions(CollisionModel::kCapsules);
   options.self_collision.skip = {{"iiwa_link_0", "iiwa_link_6"}};
   options.self_collision.check = {{"iiwa_link_2", "iiwa_link_3"}};
   const CollisionWorld world(Iiwa(), geometry, {}, options);
@@ -455,7 +455,7 @@ TEST(CollisionWorld, IgnoredPairsAreNotCheckedAndUnknownNamesAreErrors) {
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   Eigen::Isometry3d table = Eigen::Isometry3d::Identity();
   table.translation().z() = 0.02;  // through the base
-  CollisionWorldOptions options = Options(CollisionModel::kCapsules);
+  CollisionWorldOptions options = WorldOptions(CollisionModel::kCapsules);
   options.self_collision.enabled = false;
   const CollisionWorld touching(Iiwa(), geometry, {Plane("table", table)}, options);
   EXPECT_TRUE(Query(touching, Eigen::VectorXd::Zero(7), CollisionModel::kCapsules).collision);
@@ -478,7 +478,7 @@ TEST(CollisionWorld, IgnoredPairsAreNotCheckedAndUnknownNamesAreErrors) {
 TEST(CollisionWorld, BadObstaclesAndBadJointsAreReported) {
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   try {
-    CollisionWorld bad(Iiwa(), geometry, {Box("crate", {0.1, -0.2, 0.1}, {1, 0, 0})});
+    CollisionWorld bad(Iiwa(), geometry, {WorldBox("crate", {0.1, -0.2, 0.1}, {1, 0, 0})});
     FAIL() << "expected an error";
   } catch (const ModelError& e) {
     EXPECT_EQ(std::string(e.what()), "obstacle 'crate' (0): size_m: expected three positive numbers, got [0.1, -0.2, 0.1]");
@@ -511,7 +511,7 @@ TEST(CollisionWorld, RepeatedQueriesGiveTheSameBitsAndModelsAreOrderedByContainm
   std::mt19937_64 rng(seed);
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   const std::vector<Obstacle> scene = RandomScene(rng, 6);
-  CollisionWorldOptions options = Options(CollisionModel::kCapsules);
+  CollisionWorldOptions options = WorldOptions(CollisionModel::kCapsules);
   options.self_collision.enabled = false;
   const CollisionWorld world(Iiwa(), geometry, scene, options);
   auto ws1 = world.MakeWorkspace();
@@ -540,7 +540,7 @@ TEST(CollisionWorld, OneWorldServesTwoThreadsWithTheirOwnWorkspaces) {
   std::mt19937_64 rng(seed);
   const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   const std::vector<Obstacle> scene = RandomScene(rng, 5);
-  CollisionWorldOptions options = Options(CollisionModel::kConvex);
+  CollisionWorldOptions options = WorldOptions(CollisionModel::kConvex);
   const CollisionWorld world(Iiwa(), geometry, scene, options);
   std::vector<Eigen::VectorXd> qs;
   for (int s = 0; s < 40; ++s) qs.push_back(RandomJoints(Iiwa(), rng));

@@ -21,7 +21,7 @@ using internal::FclNarrowphase;
 using internal::FclSolid;
 using internal::GuardedDistance;
 
-fcl::Transform3d Pose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+fcl::Transform3d FclPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   fcl::Transform3d X = fcl::Transform3d::Identity();
   X.linear() = R;
   X.translation() = p;
@@ -57,8 +57,8 @@ struct TouchingBoxes {
   Eigen::Matrix3d R = (Eigen::Matrix3d() << -0.43713491763536538, 0.25817604351801077, 0.86154407567884084,
                        -0.88193864107445541, 0.064771766099510741, -0.46689276252271578, -0.17634425752959787,
                        -0.96392414061986043, 0.19938142833924721).finished();
-  fcl::Transform3d X1 = Pose(R, {-0.52297026737449803, 0.42301378711540716, -0.66481334161247407});
-  fcl::Transform3d X2 = Pose(R, {-0.59243455948858204, 0.36997029679884563, -0.42762635384671766});
+  fcl::Transform3d X1 = FclPose(R, {-0.52297026737449803, 0.42301378711540716, -0.66481334161247407});
+  fcl::Transform3d X2 = FclPose(R, {-0.59243455948858204, 0.36997029679884563, -0.42762635384671766});
 };
 
 TEST_F(FclFaults, EpaAbortsOnTouchingBoxesTheGuardReportsTouching) {
@@ -77,8 +77,8 @@ TEST_F(FclFaults, Issue493BoxesSeparatedByRoundingAreTouching) {
   const Eigen::Matrix3d R = (Eigen::Matrix3d() << 0.94096063217417758029, 0.29296840037289501035, 0.16959541586174811667,
                              -0.23569836841299879326, 0.92661523595848427348, -0.29296840037289506586,
                              -0.2429801799032638987, 0.23569836841299884878, 0.94096063217417758029).finished();
-  const fcl::Transform3d X1 = Pose(R, {0.073242100093223821977, 0.2316538089896212349, 1.3089245921032497399});
-  const fcl::Transform3d X2 = Pose(R, {0, 0, 1.25});
+  const fcl::Transform3d X1 = FclPose(R, {0.073242100093223821977, 0.2316538089896212349, 1.3089245921032497399});
+  const fcl::Transform3d X2 = FclPose(R, {0, 0, 1.25});
   const PairDistance d = GuardedDistance(FclSolid{&box, X1}, FclSolid{&box, X2}, np, &fallbacks);
   EXPECT_NEAR(d.distance_m, 0.0, 1e-12);
 }
@@ -88,11 +88,11 @@ TEST_F(FclFaults, Issue493BoxesSeparatedByRoundingAreTouching) {
 TEST_F(FclFaults, EpaAbortsOnAPenetratingCapsuleCylinderTheGuardGivesTheDepth) {
   const fcl::Capsuled capsule(0.070467189048569995, 0.20093588096931742);
   const fcl::Cylinderd cylinder(0.05, 0.3);
-  const fcl::Transform3d Xc = Pose((Eigen::Matrix3d() << 0.76107680109289655, -0.49990650920821084, 0.41334680945843127,
+  const fcl::Transform3d Xc = FclPose((Eigen::Matrix3d() << 0.76107680109289655, -0.49990650920821084, 0.41334680945843127,
                                     0.10753970556877857, 0.7256528609554489, 0.67960513323057847, -0.63968532464359695,
                                     -0.47278050661848675, 0.6060373569320483).finished(),
                                    {0.1318844420786261, 0.21683811699748679, 0.55336522471894467});
-  const fcl::Transform3d Xy = Pose((Eigen::Matrix3d() << 0.37767319003448019, 0.0004311320567941257, -0.92593886172593998,
+  const fcl::Transform3d Xy = FclPose((Eigen::Matrix3d() << 0.37767319003448019, 0.0004311320567941257, -0.92593886172593998,
                                     -0.45010987833875471, 0.87398200353170741, -0.18318448330733209, 0.80917492481604436,
                                     0.48595809657608591, 0.33027362810417776).finished(),
                                    {0.035380895077641965, 0.25422874600054468, 0.73896430667641022});
@@ -124,7 +124,7 @@ TEST_F(FclFaults, EpaAbortsOnAPenetratingCapsuleCylinderTheGuardGivesTheDepth) {
 struct PenetratingCapsuleBox {
   fcl::Capsuled capsule{0.05, 0.3};
   fcl::Boxd box{0.2, 0.2, 0.2};
-  fcl::Transform3d Xc = Pose(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(), {0.12, 0.01, 0.02});
+  fcl::Transform3d Xc = FclPose(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix(), {0.12, 0.01, 0.02});
   fcl::Transform3d Xb = fcl::Transform3d::Identity();
   PairDistance ClosedForm() const {
     return CapsuleBoxDistance(Xc * Eigen::Vector3d(0, 0, -0.15), Xc * Eigen::Vector3d(0, 0, 0.15), 0.05,
@@ -174,8 +174,8 @@ TEST_F(FclFaults, MeshSphereWitnessPointsComeInLocalFramesTheGuardMapsThem) {
   const auto mesh = CubeMesh(0.1);
   const fcl::Sphered sphere(0.05);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const fcl::Transform3d Xm = Pose(R, {1, 2, 3});
-  const fcl::Transform3d Xs = Pose(Eigen::Matrix3d::Identity(), Xm * Eigen::Vector3d(0.3, 0, 0));
+  const fcl::Transform3d Xm = FclPose(R, {1, 2, 3});
+  const fcl::Transform3d Xs = FclPose(Eigen::Matrix3d::Identity(), Xm * Eigen::Vector3d(0.3, 0, 0));
   const Eigen::Vector3d on_mesh = Xm * Eigen::Vector3d(0.1, 0, 0), on_sphere = Xm * Eigen::Vector3d(0.25, 0, 0);
   fcl::DistanceRequestd request(true, false);
   fcl::DistanceResultd plain;
@@ -193,7 +193,7 @@ TEST_F(FclFaults, SignedDistanceOnAPenetratingMeshAbortsTheGuardTakesTheHullDept
   const auto mesh = CubeMesh(0.1);
   const fcl::Boxd box(0.2, 0.2, 0.2);
   const fcl::Transform3d Xm = fcl::Transform3d::Identity();
-  const fcl::Transform3d Xb = Pose(Eigen::Matrix3d::Identity(), {0.19, 0.0, 0.0});  // overlap 0.01 in x
+  const fcl::Transform3d Xb = FclPose(Eigen::Matrix3d::Identity(), {0.19, 0.0, 0.0});  // overlap 0.01 in x
   EXPECT_DEATH(PlainSignedDistance(*mesh, Xm, box, Xb, fcl::GST_LIBCCD), "Assertion");
   // The hull of the cube mesh: the same cube, as FCL Convex with its planes and edges.
   const TriangleMesh cube = TessellateBox(Eigen::Vector3d::Constant(0.2));
@@ -241,11 +241,11 @@ TEST_F(FclFaults, DefaultBroadphaseCallbackStopsAtTheFirstContactTheWorldFindsTh
     fcl::DynamicAABBTreeCollisionManagerd manager;
     for (const Obstacle& o : order) {
       objects.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(o.size_m),
-                                                                Pose(Eigen::Matrix3d::Identity(), o.X_BO.translation())));
+                                                                FclPose(Eigen::Matrix3d::Identity(), o.X_BO.translation())));
       manager.registerObject(objects.back().get());
     }
     manager.setup();
-    fcl::CollisionObjectd link(std::make_shared<fcl::Boxd>(1.0, 0.1, 0.1), Pose(Eigen::Matrix3d::Identity(), {0.5, 0, 0}));
+    fcl::CollisionObjectd link(std::make_shared<fcl::Boxd>(1.0, 0.1, 0.1), FclPose(Eigen::Matrix3d::Identity(), {0.5, 0, 0}));
     fcl::DefaultDistanceData<double> data;
     data.request.enable_signed_distance = true;
     data.request.enable_nearest_points = true;

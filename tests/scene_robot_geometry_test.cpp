@@ -318,7 +318,7 @@ TEST(RobotGeometry, AMissingMeshIsAnErrorNamingTheLinkAndTheFile) {
 
 // ---------- obstacles ----------
 
-Obstacle Box(const Eigen::Vector3d& size) {
+Obstacle GeometryBox(const Eigen::Vector3d& size) {
   Obstacle o;
   o.name = "crate";
   o.shape = ObstacleShape::kBox;
@@ -333,14 +333,14 @@ TEST(Obstacle, ShapeNamesRoundTripAndUnknownNamesAreRejected) {
   }
   EXPECT_EQ(to_string(ObstacleShape::kPlane), "plane");
   EXPECT_FALSE(ParseObstacleShape("cone").has_value());
-  Obstacle o = Box({1, 1, 1});
+  Obstacle o = GeometryBox({1, 1, 1});
   o.shape = static_cast<ObstacleShape>(42);
   EXPECT_EQ(ValidateObstacle(o).value_or(""), "shape: unknown shape 42 (expected box, sphere, cylinder, capsule, plane or mesh)");
 }
 
 TEST(Obstacle, NonPositiveSizesAreNamedWithTheirField) {
-  EXPECT_FALSE(ValidateObstacle(Box({0.1, 0.2, 0.3})).has_value());
-  EXPECT_EQ(ValidateObstacle(Box({0.1, 0.0, 0.3})).value_or(""), "size_m: expected three positive numbers, got [0.1, 0, 0.3]");
+  EXPECT_FALSE(ValidateObstacle(GeometryBox({0.1, 0.2, 0.3})).has_value());
+  EXPECT_EQ(ValidateObstacle(GeometryBox({0.1, 0.0, 0.3})).value_or(""), "size_m: expected three positive numbers, got [0.1, 0, 0.3]");
   Obstacle s;
   s.name = "ball";
   s.shape = ObstacleShape::kSphere;
@@ -354,10 +354,10 @@ TEST(Obstacle, NonPositiveSizesAreNamedWithTheirField) {
   c.shape = ObstacleShape::kCapsule;
   c.length_m = std::nan("");
   EXPECT_EQ(ValidateObstacle(c).value_or(""), "length_m: expected a positive number, got nan");
-  Obstacle unnamed = Box({1, 1, 1});
+  Obstacle unnamed = GeometryBox({1, 1, 1});
   unnamed.name.clear();
   EXPECT_EQ(ValidateObstacle(unnamed).value_or(""), "name: expected a non-empty name");
-  Obstacle skew = Box({1, 1, 1});
+  Obstacle skew = GeometryBox({1, 1, 1});
   skew.X_BO.linear() << 1, 0.1, 0, 0, 1, 0, 0, 0, 1;
   EXPECT_EQ(ValidateObstacle(skew).value_or(""), "pose: expected a rotation (orthonormal, determinant +1)");
   Obstacle plane;

@@ -19,18 +19,18 @@ namespace {
 using srsplan::testing::Iiwa;
 using srsplan::testing::MeshesDir;
 
-const RobotGeometry& IiwaGeometry() {
+const RobotGeometry& ScrewIiwaGeometry() {
   static const RobotGeometry geometry = RobotGeometry::FromModel(Iiwa());
   return geometry;
 }
 
-Eigen::VectorXd Start() {
+Eigen::VectorXd ScrewStart() {
   Eigen::VectorXd q(7);
   q << 0.527, -0.609, 0.0, 1.430, 0.0, -1.102, -2.9;
   return q;
 }
 
-Eigen::VectorXd SolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
+Eigen::VectorXd ScrewSolvePose(const Eigen::Isometry3d& X, Eigen::VectorXd q) {
   Jacobian J;
   for (int it = 0; it < 100; ++it) {
     const Eigen::Isometry3d F = ForwardKinematics(Iiwa(), q);
@@ -50,26 +50,26 @@ constexpr double kRollPerStroke = M_PI / 2.0;
 // Two strokes of a quarter turn (30 points each), a reset of 16 points between them.
 ScrewSimulationInput Task(double pitch_m) {
   ScrewTask task;
-  task.theta7_from_rad = Start()[6];
-  task.theta7_to_rad = Start()[6] + kRollPerStroke;
+  task.theta7_from_rad = ScrewStart()[6];
+  task.theta7_to_rad = ScrewStart()[6] + kRollPerStroke;
   task.pitch_m = pitch_m;
   task.strokes = 2;
   task.screw_points = 30;
   task.reset_points = 16;
-  const CartesianPath path = GeneratePath(Iiwa(), task, Start());
+  const CartesianPath path = GeneratePath(Iiwa(), task, ScrewStart());
   ScrewSimulationInput input;
-  Eigen::VectorXd q = Start();
+  Eigen::VectorXd q = ScrewStart();
   for (const auto& X : path.X_BT) {
-    q = SolvePose(X, q);
+    q = ScrewSolvePose(X, q);
     input.q.push_back(q);
   }
   input.strokes = task.strokes;
   input.screw_points = task.screw_points;
   input.reset_points = task.reset_points;
   input.roll_per_stroke_rad = kRollPerStroke;
-  input.q_start = Start();
+  input.q_start = ScrewStart();
   input.world.robot = &Iiwa();
-  input.world.geometry = &IiwaGeometry();
+  input.world.geometry = &ScrewIiwaGeometry();
   physics::GripperMount g;
   g.part = physics::LoadPartModel(MeshesDir() + "/gripper_2f85/urdf/gripper_2f85.urdf");
   g.open_position_m = 0.0345;  // 3 mm beside the 10 mm head

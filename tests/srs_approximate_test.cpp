@@ -87,14 +87,14 @@ double IdealSwivel(const Eigen::VectorXd& q, double* elbow_radius_m) {
   return std::atan2(u.dot(ref.cross(e)), ref.dot(e));
 }
 
-IkOptions Tolerance(double tol) {
+IkOptions ApproxTolerance(double tol) {
   IkOptions o;
   o.position_tolerance_m = tol;
   o.rotation_tolerance_rad = tol;
   return o;
 }
 
-SrsSolverOptions Options(bool exact, bool fallback, std::optional<bool> refine) {
+SrsSolverOptions ApproxOptions(bool exact, bool fallback, std::optional<bool> refine) {
   SrsSolverOptions o;
   o.structure_tolerance_m = kTolerance_m;
   o.exact_fixed_point = exact;
@@ -160,7 +160,7 @@ TEST(OffsetArm, ReachableTargetsAreSolvedNotOutOfReachAndMissByAtMostTheBound) {
   // Unrefined, the answers are the idealised arm's: within its reach they miss the true arm's FK by at
   // most the bound; a target only the true arm reaches is moved into the idealised arm's reach by at most
   // 1.05 times the bound, and misses by at most the sum.
-  const SrsSolver solver(OffsetIiwa(), Options(true, true, false));
+  const SrsSolver solver(OffsetIiwa(), ApproxOptions(true, true, false));
   EXPECT_FALSE(solver.refines_on_model());
   auto ws = solver.MakeWorkspace();
   std::mt19937_64 rng(42);
@@ -169,7 +169,7 @@ TEST(OffsetArm, ReachableTargetsAreSolvedNotOutOfReachAndMissByAtMostTheBound) {
     const Eigen::VectorXd q_true = srsplan::testing::RandomJoints(OffsetIiwa(), rng);
     const Eigen::Isometry3d X = OffsetIiwaFk(q_true);
     IkResult r;
-    solver.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
+    solver.Solve(X, Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws, &r);
     ASSERT_TRUE(r.solved()) << to_string(r.status) << " " << Reproducer("q_true", 42, s, q_true);
     const bool outside = IdealWristDistance(X) > 0.82;
     beyond += outside;
@@ -183,8 +183,8 @@ TEST(OffsetArm, ReachableTargetsAreSolvedNotOutOfReachAndMissByAtMostTheBound) {
 class Refinement : public ::testing::TestWithParam<bool> {};  // param: exact fixed point
 
 TEST_P(Refinement, ReachesTheStrictToleranceOnTheUrdfAndKeepsTheSwivel) {
-  const SrsSolver refined(OffsetIiwa(), Options(GetParam(), true, std::nullopt));  // on by default here
-  const SrsSolver plain(OffsetIiwa(), Options(GetParam(), true, false));
+  const SrsSolver refined(OffsetIiwa(), ApproxOptions(GetParam(), true, std::nullopt));  // on by default here
+  const SrsSolver plain(OffsetIiwa(), ApproxOptions(GetParam(), true, false));
   ASSERT_TRUE(refined.refines_on_model());
   auto ws_r = refined.MakeWorkspace();
   auto ws_p = plain.MakeWorkspace();
@@ -196,8 +196,8 @@ TEST_P(Refinement, ReachesTheStrictToleranceOnTheUrdfAndKeepsTheSwivel) {
     SCOPED_TRACE(Reproducer("q_true", 7, s, q_true));
     const Eigen::Isometry3d X = OffsetIiwaFk(q_true);
     IkResult r, p;
-    refined.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws_r, &r);
-    plain.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws_p, &p);
+    refined.Solve(X, Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws_r, &r);
+    plain.Solve(X, Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws_p, &p);
     ASSERT_TRUE(p.solved());
     ASSERT_TRUE(OffsetIiwa().WithinLimits(r.q));
     EXPECT_TRUE(SrsSolver::Stats(*ws_r).refined);
@@ -221,7 +221,7 @@ TEST_P(Refinement, ReachesTheStrictToleranceOnTheUrdfAndKeepsTheSwivel) {
     }
     // Same target, same bits.
     IkResult again;
-    refined.Solve(X, Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws_r, &again);
+    refined.Solve(X, Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws_r, &again);
     for (int i = 0; i < 7; ++i) EXPECT_EQ(again.q[i], r.q[i]);
   }
   EXPECT_GE(solved, kSamples - 3);  // bench ik: 99.93% of 10,000 (docs/solvers.md)
@@ -237,11 +237,11 @@ TEST(Refinement, IsOffOnAnExactArmAndOnByDefaultOnlyOnAnApproximateOne) {
   Eigen::VectorXd q(7);
   q << 0.5, 0.8, 0.3, -1.0, 0.2, 0.7, 0.1;
   IkResult r;
-  exact.Solve(ForwardKinematics(srsplan::testing::Iiwa(), q), Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
+  exact.Solve(ForwardKinematics(srsplan::testing::Iiwa(), q), Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws, &r);
   ASSERT_TRUE(r.solved());
   EXPECT_FALSE(SrsSolver::Stats(*ws).refined);
-  EXPECT_TRUE(SrsSolver(OffsetIiwa(), Options(false, false, std::nullopt)).refines_on_model());
-  EXPECT_FALSE(SrsSolver(OffsetIiwa(), Options(false, false, false)).refines_on_model());
+  EXPECT_TRUE(SrsSolver(OffsetIiwa(), ApproxOptions(false, false, std::nullopt)).refines_on_model());
+  EXPECT_FALSE(SrsSolver(OffsetIiwa(), ApproxOptions(false, false, false)).refines_on_model());
   SrsSolverOptions forced;
   forced.refine_on_model = true;
   EXPECT_TRUE(SrsSolver(srsplan::testing::Iiwa(), forced).refines_on_model());
@@ -250,7 +250,7 @@ TEST(Refinement, IsOffOnAnExactArmAndOnByDefaultOnlyOnAnApproximateOne) {
 TEST(Refinement, ClosedPathsDoNotDrift) {
   // The refined answer depends on the target alone: after every cycle of a closed circle the joints are
   // those of the first point (the paper's joint drift, Table III), to 1e-9 rad.
-  const SrsSolver solver(OffsetIiwa(), Options(true, false, std::nullopt));
+  const SrsSolver solver(OffsetIiwa(), ApproxOptions(true, false, std::nullopt));
   Eigen::VectorXd q_init(7);
   q_init << 0.526, -0.609, 0, 1.431, 0, -1.102, 0.526;
   planner::CircleTask circle;
@@ -259,7 +259,7 @@ TEST(Refinement, ClosedPathsDoNotDrift) {
   circle.cycles = 3;
   const planner::CartesianPath path = planner::GeneratePath(OffsetIiwa(), circle, q_init);
   planner::PathRunOptions options;
-  options.ik = Tolerance(1e-6);
+  options.ik = ApproxTolerance(1e-6);
   const planner::PathSolution solution = planner::SolvePath(solver, path, q_init, options);
   for (const auto& p : solution.points) ASSERT_TRUE(p.solved()) << p.reason;
   for (std::size_t i = 0; i < path.X_BT.size(); ++i) {
@@ -288,10 +288,10 @@ int HandCapPerStart(const SrsStructure& srs, double eps_tol) {
 TEST(WorkBound, AFallbackSolverStopsAfterTwoCapsOfHInAll) {
   // srs_exact_fallback has nine initial states; on this target h runs to its cap from every one. The
   // solve stops after twice the cap per initial state, 2 x 2,409,757 iterations.
-  const SrsSolver solver(OffsetIiwa(), Options(true, true, std::nullopt));
+  const SrsSolver solver(OffsetIiwa(), ApproxOptions(true, true, std::nullopt));
   auto ws = solver.MakeWorkspace();
   IkResult r;
-  solver.Solve(ForwardKinematics(OffsetIiwa(), CapRunner()), Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
+  solver.Solve(ForwardKinematics(OffsetIiwa(), CapRunner()), Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws, &r);
   const int cap = HandCapPerStart(solver.structure(), 1e-6);
   EXPECT_EQ(cap, 2409757);
   EXPECT_EQ(r.status, IkStatus::kNoConvergence);
@@ -301,17 +301,17 @@ TEST(WorkBound, AFallbackSolverStopsAfterTwoCapsOfHInAll) {
 }
 
 TEST(WorkBound, AnExplicitTotalCapIsSpentExactly) {
-  SrsSolverOptions options = Options(true, true, std::nullopt);
+  SrsSolverOptions options = ApproxOptions(true, true, std::nullopt);
   options.max_total_iterations = 5000;
   const SrsSolver solver(OffsetIiwa(), options);
   auto ws = solver.MakeWorkspace();
   IkResult r;
-  solver.Solve(ForwardKinematics(OffsetIiwa(), CapRunner()), Eigen::VectorXd::Zero(7), Tolerance(1e-6), *ws, &r);
+  solver.Solve(ForwardKinematics(OffsetIiwa(), CapRunner()), Eigen::VectorXd::Zero(7), ApproxTolerance(1e-6), *ws, &r);
   EXPECT_EQ(r.status, IkStatus::kNoConvergence);
   EXPECT_EQ(r.iterations, 5000);
   EXPECT_EQ(SrsSolver::Stats(*ws).q0_attempts, 1);
   // A cap per initial state of 1,000 shares it out: five initial states, the fifth cut at 1,000.
-  IkOptions per_start = Tolerance(1e-6);
+  IkOptions per_start = ApproxTolerance(1e-6);
   per_start.max_iterations = 1000;
   solver.Solve(ForwardKinematics(OffsetIiwa(), CapRunner()), Eigen::VectorXd::Zero(7), per_start, *ws, &r);
   EXPECT_EQ(r.iterations, 5000);

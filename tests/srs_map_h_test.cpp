@@ -33,7 +33,7 @@ Target TargetOf(const SrsStructure& srs, const Vec7& theta) {
   return {X.translation() - srs.l4 * X.linear().col(2), X.linear().col(2)};
 }
 
-internal::HParams Params(const SrsStructure& srs, double eps, int max_iterations) {
+internal::HParams HParamsOf(const SrsStructure& srs, double eps, int max_iterations) {
   internal::HParams p;
   p.l1 = srs.l1;
   p.l2 = srs.l2;
@@ -63,7 +63,7 @@ TEST(SrsMapH, NearAStraightElbowThePaperRuleNeedsAboutTheDerivedBound) {
       Vec7 theta;
       theta << 0.3, 0.5, 0.2, t4, 0.1, 0.4, 0.0;
       const Target t = TargetOf(srs, theta);
-      const internal::HResult h = internal::MapH(Params(srs, eps, 1 << 30), t.P_nt, t.l4_hat, P3_0, P4_0);
+      const internal::HResult h = internal::MapH(HParamsOf(srs, eps, 1 << 30), t.P_nt, t.l4_hat, P3_0, P4_0);
       ASSERT_EQ(h.status, internal::HStatus::kConverged);
       EXPECT_LE(h.iterations, internal::kHIterationsPerBound * bound + 1);
       EXPECT_GE(h.iterations, previous);  // the straighter, the slower
@@ -117,14 +117,14 @@ TEST(SrsMapH, ExactFixedPointIsTheLimitOfThePaperIteration) {
     const Vec7 q0 = trial % 2 == 0 ? Vec7::Zero() : Vec7(srs.ToPaper(RandomJoints(Iiwa(), rng)));
     Vec3 P3_0, P4_0;
     internal::ElbowAndWrist(srs, q0, &P3_0, &P4_0);
-    internal::HParams exact_p = Params(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6));
+    internal::HParams exact_p = HParamsOf(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6));
     exact_p.exact_fixed_point = true;
     const internal::HResult exact = internal::MapH(exact_p, t.P_nt, t.l4_hat, P3_0, P4_0);
     if (exact.status == internal::HStatus::kOutOfReach) continue;
     if (exact.limit_point) {
       ++limit_points;
       ExpectOnTheTwoSphereCircle(srs, exact, t.P_nt);
-      internal::HParams iterate_p = Params(srs, 1e-13, 200000);
+      internal::HParams iterate_p = HParamsOf(srs, 1e-13, 200000);
       iterate_p.fixed_point_tol = 1e-13;
       const internal::HResult iterated = internal::MapH(iterate_p, t.P_nt, t.l4_hat, P3_0, P4_0);
       if (iterated.status == internal::HStatus::kConverged) {
@@ -133,7 +133,7 @@ TEST(SrsMapH, ExactFixedPointIsTheLimitOfThePaperIteration) {
     } else {
       ++rule_iterates;
       const internal::HResult rule =
-          internal::MapH(Params(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6)), t.P_nt, t.l4_hat, P3_0, P4_0);
+          internal::MapH(HParamsOf(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6)), t.P_nt, t.l4_hat, P3_0, P4_0);
       EXPECT_EQ(exact.status, rule.status);
       EXPECT_EQ(exact.P3, rule.P3);
       EXPECT_EQ(exact.P4, rule.P4);
@@ -159,7 +159,7 @@ TEST(SrsMapH, ExactFixedPointOnTheHardestNearStraightTargets) {
     theta[3] = (trial % 2 ? 1.0 : -1.0) * std::pow(10.0, -1.0 - 0.2 * trial);  // 0.1 rad down to 1e-9
     SCOPED_TRACE(Reproducer("near-straight target (paper convention)", 7, trial, theta));
     const Target t = TargetOf(srs, theta);
-    internal::HParams p = Params(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6));
+    internal::HParams p = HParamsOf(srs, 1e-6, internal::DefaultHIterationCap(kL2, kL3, 1e-6));
     const internal::HResult rule = internal::MapH(p, t.P_nt, t.l4_hat, P3_0, P4_0);
     p.exact_fixed_point = true;
     const internal::HResult exact = internal::MapH(p, t.P_nt, t.l4_hat, P3_0, P4_0);

@@ -29,7 +29,7 @@ using srsplan::testing::IiwaUrdfPath;
 using srsplan::testing::RandomJoints;
 using srsplan::testing::Reproducer;
 
-constexpr double kTol = 1e-5;
+constexpr double kTracTol = 1e-5;
 // The work cap of a correctness test (Newton steps plus SQP evaluations; about 10-20 ms of work) and a
 // timeout that never cuts it.
 constexpr int kWorkCap = 8000;
@@ -37,7 +37,7 @@ constexpr double kNeverTimesOut_s = 30.0;
 
 using srsplan::testing::Iiwa;
 
-IkOptions Tolerances(double tol = kTol) {
+IkOptions Tolerances(double tol = kTracTol) {
   IkOptions options;
   options.position_tolerance_m = tol;
   options.rotation_tolerance_rad = tol;
@@ -63,7 +63,7 @@ TracIkOptions WithType(TracIkSolveType type, int workers = 1) {
 // uses Manipulability() and an eigen-decomposition of J J^T). J itself is tested in kinematics_test.
 // TRAC-IK's own criterion (the default) bounds each twist component by the tolerance, so the position
 // norm and the rotation angle of Eq. (40) stay within sqrt(3) times it.
-const double kPerAxisNormBound = std::sqrt(3.0) * kTol * (1 + 1e-9);
+const double kPerAxisNormBound = std::sqrt(3.0) * kTracTol * (1 + 1e-9);
 
 double Manip1Oracle(const Eigen::VectorXd& q) {
   Jacobian J(6, Iiwa().num_joints());
@@ -358,11 +358,11 @@ TEST(TracIkSolverTest, OwnCriterionIsPerAxisAndImpliesTheStrictCheck) {
       const Eigen::Vector3d dp = X_BT.linear().transpose() * (X_BT.translation() - X.translation());
       const Eigen::AngleAxisd aa(X.linear().transpose() * X_BT.linear());  // rotation vector, target frame
       const Eigen::Vector3d dw = aa.angle() * aa.axis();
-      const double axis_eps = fit ? kTol / std::sqrt(3.0) : kTol;
+      const double axis_eps = fit ? kTracTol / std::sqrt(3.0) : kTracTol;
       EXPECT_LE(dp.cwiseAbs().maxCoeff(), axis_eps * (1 + 1e-9));
       EXPECT_LE(dw.cwiseAbs().maxCoeff(), axis_eps * (1 + 1e-9));
-      if (fit) ExpectValidSolution(X_BT, r.q, kTol);
-      EXPECT_LE(r.position_error_m, std::sqrt(3.0) * kTol);
+      if (fit) ExpectValidSolution(X_BT, r.q, kTracTol);
+      EXPECT_LE(r.position_error_m, std::sqrt(3.0) * kTracTol);
     }
   }
 }
