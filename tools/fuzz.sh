@@ -1,25 +1,24 @@
 #!/usr/bin/env bash
 # The fuzz targets (tests/fuzz) built with clang, libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
-#   tools/fuzz.sh build                builds them into build-fuzz/ (everything instrumented for coverage)
+#   tools/fuzz.sh build                builds them into build-asan/, the sanitized build CI tests in
+#                                      (tools/configure_sanitized.sh: everything instrumented for coverage)
 #   tools/fuzz.sh test                 builds, then runs their CTest tests (Fuzz.*: SRSPLAN_FUZZ_RUNS inputs
 #                                      each from the seed corpus; FuzzReplay.*: the corpus and regressions)
 #   tools/fuzz.sh campaign TARGET RUNS runs TARGET (scenario, urdf or ik) for RUNS inputs, niced, one process;
 #                                      an input over 1 s of CPU time fails (tests/fuzz/fuzz_support.h: CPU, not
 #                                      wall time, which a loaded or niced process cannot keep), one over 60 s of
 #                                      wall time is a hang; the log and the final counts go to
-#                                      build-fuzz/campaign_TARGET.log, what it finds to build-fuzz/campaign_TARGET/
-# A crash, a leak or a broken property writes the input to build-fuzz/campaign_TARGET/crash-*: copy it to
+#                                      build-asan/campaign_TARGET.log, what it finds to build-asan/campaign_TARGET/
+# A crash, a leak or a broken property writes the input to build-asan/campaign_TARGET/crash-*: copy it to
 # tests/fuzz/regressions/TARGET/ (FuzzReplay.TARGET then replays it in every build) and fix the cause.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="$root/build-fuzz"
+build="$root/build-asan"
 what="${1:-build}"
 
 configure_and_build() {
   bash "$root/tools/install_deps.sh"
-  bash "$root/tools/configure.sh" "$build" -DCMAKE_BUILD_TYPE=None -DSRSPLAN_BUILD_BENCHMARKS=OFF -DSRSPLAN_FUZZ=ON \
-    -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined"
+  bash "$root/tools/configure_sanitized.sh"
   cmake --build "$build" -j"$(nproc)" --target srsplan_fuzz_scenario srsplan_fuzz_urdf srsplan_fuzz_ik \
     srsplan_replay_scenario srsplan_replay_urdf srsplan_replay_ik
 }

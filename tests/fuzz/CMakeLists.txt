@@ -5,7 +5,9 @@
 # libFuzzer, and CTest runs each for SRSPLAN_FUZZ_RUNS inputs from its corpus (Fuzz.*): a verdict by count,
 # not by time; a crash, a leak or a broken property fails the test (libFuzzer's wall-clock timeout is off;
 # an input over 30 s of CPU time fails as a hang, fuzz_support.h).
-set(SRSPLAN_FUZZ_RUNS 2000 CACHE STRING "Inputs each fuzz target runs in its CTest test (SRSPLAN_FUZZ=ON)")
+# 8,000 inputs each in CI's sanitized build. CPU seconds for 5,000 inputs from the seed corpus, measured on
+# 2026-12-21 under load: ik 22.8, scenario 9.8, urdf 1.8; so about 36, 16 and 3 s for 8,000.
+set(SRSPLAN_FUZZ_RUNS 8000 CACHE STRING "Inputs each fuzz target runs in its CTest test (SRSPLAN_FUZZ=ON)")
 set(srsplan_fuzz_libs_scenario srsplan::scenario)
 set(srsplan_fuzz_libs_urdf srsplan::ik)
 set(srsplan_fuzz_libs_ik srsplan::ik)
