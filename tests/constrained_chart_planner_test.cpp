@@ -127,7 +127,7 @@ TEST(SrsChartPlanner, AFreeDirectMotionIsThePlanAndEveryStateOfItIsChecked) {
   const ConstrainedPlanner planner(Iiwa(), nullptr);
   for (const std::string& name : FeasibilityPlannerNames()) {
     SCOPED_TRACE(name);
-    PlanRequest request = Request(name, 1);
+    PlanRequest request = ChartRequest(name, 1);
     request.goal = request.start;
     request.goal[0] += 0.3;
     request.goal[6] -= 0.4;
@@ -149,8 +149,8 @@ TEST(SrsChartPlanner, AShortRangeGivesARawPathOfMoreShorterMotions) {
   // RRTConnect adds motions no longer than its range in the chart's distance; a raw path of the wall
   // case with a short range has at least (its chart length) / range motions, so more waypoints than
   // with OMPL's default range (a fifth of the chart's extent, several times longer).
-  const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
-  PlanRequest request = Request("RRTConnect", 2);
+  const ConstrainedPlanner planner(Iiwa(), &TheChartWorld().world);
+  PlanRequest request = ChartRequest("RRTConnect", 2);
   request.simplify = false;
   const PlanResult wide = planner.Plan(request);
   request.chart.range = 0.1;

@@ -359,7 +359,7 @@ TEST(PhysicsThread, ABoltPushedIntoAPadLoadsItBeyondTheGripAndTheFingersYieldAbo
     const int steps = 400, averaged = 100;
     for (int i = 1; i <= steps; ++i) {
       w->ApplyFreeBoltForce(push);
-      w->SetJointTargets(Start(), Eigen::VectorXd::Zero(7));
+      w->SetJointTargets(ThreadStart(), Eigen::VectorXd::Zero(7));
       const StepContacts c = w->Step();
       max_grip = std::max(max_grip, c.grip_force_n);
       if (i > steps - averaged) {
