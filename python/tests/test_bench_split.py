@@ -93,9 +93,10 @@ def test_bench_plan_split_over_workers_gives_the_serial_table(shared_cluster):
     serial = serial_bench_plan()
     first, rows, comparison = plan_table(serial)
     assert [r["space"] for r in rows] == ["srs_chart", "atlas"] and len(comparison) == 1
-    # The runs differ by seed: a part that planned other seeds than the serial run's would show.
+    # The runs differ by seed: a part that planned other seeds than the serial run's would show. On atlas's
+    # row: srs_chart solves this problem by its direct start-goal motion, the same for every seed.
     later = plan_table(serial_bench_plan(*PLAN_ARGS[2:], "--set", "task.seed=4", "--runs", "2"))[1]
-    assert rows[0]["checked"] != later[0]["checked"]
+    assert rows[1]["checked"] != later[1]["checked"]
     r = subprocess.run([PYTHON, "-m", "srsplan.bench_split", "plan", str(PLAN), *PLAN_ARGS, "--parts", "3",
                         "--scheduler", shared_cluster.address], capture_output=True, text=True, env=env())
     assert r.returncode == 0, r.stderr
