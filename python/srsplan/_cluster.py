@@ -21,8 +21,11 @@ def connect(scheduler=None, workers=None):
     if scheduler:
         return Client(scheduler), None, time.perf_counter() - start
     with dask.config.set({"distributed.worker.multiprocessing-method": "fork"}):
+        # No dashboard; the scheduler's HTTP server (health routes, started even without one) on a free port:
+        # its default, 8787, is taken by any other cluster on the machine (a warning on stderr).
         cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                               dashboard_address=None, host="127.0.0.1")
+                               dashboard_address=None, host="127.0.0.1",
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     client = Client(cluster)
     return client, cluster, time.perf_counter() - start
 

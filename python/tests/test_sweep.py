@@ -8,6 +8,7 @@ import pathlib
 import re
 import shutil
 import signal
+import socket
 import subprocess
 import time
 
@@ -21,7 +22,15 @@ from sweep_cases import CELLS, SWEEP, run_module, table, write_sweep
 def one_worker(tmp_path_factory):
     """The sweep on a 1-worker LocalCluster: its folder and table (the reference of the other runs)."""
     tmp = tmp_path_factory.mktemp("one")
-    r = run_module(write_sweep(tmp), "--out", tmp / "out", "--workers", "1")
+    # Dask's default HTTP port taken, as by any other cluster on the machine (a test beside this one): the
+    # sweep's cluster must not need it (it warned on stderr when its scheduler tried 8787 first).
+    with socket.socket() as taken:
+        try:
+            taken.bind(("127.0.0.1", 8787))
+            taken.listen()
+        except OSError:
+            pass  # already taken by someone else: the same case
+        r = run_module(write_sweep(tmp), "--out", tmp / "out", "--workers", "1")
     assert r.returncode == 0, r.stderr
     assert r.stderr == ""  # quiet in a pipe
     assert f"{CELLS} cells, {CELLS} run, 0 finished before, 0 failed" in r.stdout
