@@ -188,6 +188,8 @@ bool SupportedAtWitnesses(const FclSolid& a, const FclSolid& b, const PairDistan
 // nearest the origin is the smallest of the affine minimisers of its faces that lie inside them, so
 // degenerate simplices (a corner exactly facing a face) cannot stop it early. Started from d's gap, at
 // most 64 iterations; true when the answer is consistent and supported at its witness points.
+}  // namespace
+
 bool RefineApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance* d) {
   using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 5, 5>;
   using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 5, 1>;
@@ -270,6 +272,8 @@ bool RefineApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance*
   *d = out;
   return true;
 }
+
+namespace {
 
 // Face normals of a polytope solid as directions from a to b: a's outward normals, or b's inward ones.
 template <typename F>

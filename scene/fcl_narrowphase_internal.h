@@ -79,6 +79,12 @@ struct FclNarrowphase {
  *  `fallbacks` is incremented each time a check rejected FCL's answer. Never throws. */
 PairDistance GuardedDistance(const FclSolid& a, const FclSolid& b, FclNarrowphase& np, int* fallbacks);
 
+/** The closest pair of two convex solids apart (boxes, spheres, capsules, cylinders, Convex), by GJK on
+ *  their support functions started from d's gap, with an exhaustive sub-algorithm; the fallback when
+ *  both FCL GJKs give a pair that is not the closest. True (and d replaced) when the answer's witness
+ *  points lie on the surfaces and the planes through them support both solids. */
+bool RefineApart(const FclSolid& a, const FclSolid& b, double tol, PairDistance* d);
+
 /** Distance from p (base frame) to the surface of `solid`, or NaN when it cannot be computed cheaply
  *  (meshes). */
 double SurfaceResidual(const FclSolid& solid, const Eigen::Vector3d& p);

@@ -264,5 +264,26 @@ TEST_F(FclFaults, DefaultBroadphaseCallbackStopsAtTheFirstContactTheWorldFindsTh
   EXPECT_GE(default_found_shallow, 1) << "FCL's default callback should stop at the shallow contact in one order";
 }
 
+// Our GJK fallback from a wrong starting pair: a 0.2 m cube at the origin and another turned 45 degrees
+// about z with its centre 0.5 m away along the diagonal. By hand: the turned cube's near face is 0.4 m
+// from the origin along the diagonal, the first cube's corner reaches 0.1 sqrt(2) along it, so the
+// distance is 0.4 - 0.1 sqrt(2); started from a far corner and the other cube's centre it must find it.
+TEST(GuardedNarrowphase, OurGjkFindsTheClosestPairFromAWrongStart) {
+  const fcl::Boxd box(0.2, 0.2, 0.2);
+  fcl::Transform3d X1 = fcl::Transform3d::Identity();
+  fcl::Transform3d X2 = fcl::Transform3d::Identity();
+  X2.linear() = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X2.translation() = 0.5 * Eigen::Vector3d(std::sqrt(0.5), std::sqrt(0.5), 0.0);
+  PairDistance d;
+  d.p_a = Eigen::Vector3d(0.1, -0.1, 0.1);
+  d.p_b = X2.translation();
+  d.distance_m = (d.p_a - d.p_b).norm();
+  ASSERT_TRUE(internal::RefineApart(FclSolid{&box, X1}, FclSolid{&box, X2}, 1e-9, &d));
+  EXPECT_NEAR(d.distance_m, 0.4 - 0.1 * std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(d.p_a.x(), 0.1, 1e-9);
+  EXPECT_NEAR(d.p_a.y(), 0.1, 1e-9);
+  EXPECT_NEAR((d.p_b - d.p_a).normalized().dot(Eigen::Vector3d(1, 1, 0).normalized()), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace srsplan
