@@ -24,6 +24,9 @@ srsplan_warnings(srsplan_tests)
 # The test code itself at -O1 in Release (the libraries it tests stay -O3): the tests' own code (fixtures,
 # oracles) is not where their time goes, and -O1 compiles it in less CPU time (docs/running.md).
 target_compile_options(srsplan_tests PRIVATE $<$<CONFIG:Release>:-O1>)
+# Options for the test code only, after the ones above (the sanitized build: -O0 without fuzzer coverage).
+set(SRSPLAN_TEST_CXX_OPTIONS "" CACHE STRING "Extra compile options of the test code (srsplan_tests) only")
+target_compile_options(srsplan_tests PRIVATE ${SRSPLAN_TEST_CXX_OPTIONS})
 # The report's browser test decodes chromium's screenshots with libpng and keeps them in the build folder.
 target_link_libraries(srsplan_tests PRIVATE PNG::PNG)
 # The scenario mutation test reads and writes YAML itself (the mutants).

@@ -87,15 +87,26 @@ TEST(ConstrainedPlanner, SrsPlanAroundTheWallIsValidAtEveryInterpolatedState) {
 }
 
 TEST(ConstrainedPlanner, TheSameSeedGivesTheSamePathBits) {
+  // srs around the wall; newton on the free case (around the wall it costs about 60 s per plan under the
+  // sanitizers, and the property is the same: every random draw comes from the seed).
   const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
+  const srsplan::testing::PlanCase free_case = srsplan::testing::WallCase(Iiwa(), false);
+  const ConstrainedPlanner free_planner(Iiwa(), nullptr);
   for (Projection p : {Projection::kSrs, Projection::kNewton}) {
-    const PlanResult a = planner.Plan(Request(p, 2));
-    const PlanResult b = planner.Plan(Request(p, 2));
+    PlanRequest r = Request(p, 2);
+    if (p == Projection::kNewton) {
+      r.start = free_case.start;
+      r.goal = free_case.goal;
+    }
+    const ConstrainedPlanner& which = p == Projection::kNewton ? free_planner : planner;
+    const PlanResult a = which.Plan(r);
+    const PlanResult b = which.Plan(r);
     ASSERT_EQ(a.status, PlanStatus::kSolved) << to_string(p) << ": " << a.message;
     ASSERT_EQ(b.status, PlanStatus::kSolved) << to_string(p) << ": " << b.message;
     ASSERT_EQ(a.path.size(), b.path.size()) << to_string(p);
     for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << to_string(p) << " state " << i;
     EXPECT_EQ(a.projection.calls, b.projection.calls) << to_string(p);
+    EXPECT_GT(a.projection.calls, 10) << to_string(p);  // a search that drew states, not a straight line
   }
 }
 

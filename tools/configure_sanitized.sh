@@ -6,6 +6,10 @@
 # libraries would cost CI as much again. Measured on 2026-12-21 (2-core AMD EPYC, Debian 12, under load),
 # CPU seconds of one library file (scene/collision_world.cpp): GCC -Og with ASan + UBSan 27.6, clang-14
 # -O1 with the fuzzer coverage too 28.8; the sanitized build costs about what the GCC one did.
+# Code from third-party headers is left uninstrumented (tools/sanitizer_ignorelist.txt says why). The test
+# code itself is compiled without the fuzzer's coverage (it is not what the fuzzers explore; ASan + UBSan stay
+# on): a test unit compiles in 37 s of CPU instead of 61 s. Not at -O0: the linker keeps the test objects'
+# copies of inline functions (Eigen's), so -O0 there made the libraries' planning 1.8x slower in the tests.
 # Executables are linked without PIE: a PIE test executable under ASan spent about 0.2 s of every start
 # applying three million relocations, and CTest starts it once per test. The Python module is left out
 # (an instrumented extension needs the sanitizer runtime preloaded into the interpreter); its tests run in
@@ -20,5 +24,6 @@ if [ -f "$dir/CMakeCache.txt" ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang
 fi
 bash "$root/tools/configure.sh" "$dir" -DCMAKE_BUILD_TYPE=None -DSRSPLAN_BUILD_BENCHMARKS=OFF -DSRSPLAN_BUILD_PYTHON=OFF \
   -DSRSPLAN_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+  -DCMAKE_CXX_FLAGS="-O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fsanitize-ignorelist=$root/tools/sanitizer_ignorelist.txt" \
+  -DSRSPLAN_TEST_CXX_OPTIONS="-fno-sanitize=fuzzer-no-link" \
   -DCMAKE_EXE_LINKER_FLAGS="-no-pie" "$@"
