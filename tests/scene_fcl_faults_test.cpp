@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
@@ -283,6 +284,43 @@ TEST(GuardedNarrowphase, OurGjkFindsTheClosestPairFromAWrongStart) {
   EXPECT_NEAR(d.p_a.x(), 0.1, 1e-9);
   EXPECT_NEAR(d.p_a.y(), 0.1, 1e-9);
   EXPECT_NEAR((d.p_b - d.p_a).normalized().dot(Eigen::Vector3d(1, 1, 0).normalized()), 1.0, 1e-9);
+}
+
+// Our GJK fallback on a curved solid, where the iteration converges over many steps rather than in a few:
+// 200 seeded spheres apart from turned boxes, each started from a wrong pair (a box corner and the sphere's
+// centre). The oracle is the closed form: in the box's frame the nearest box point to the centre c is c
+// clamped to the half extents h, and the distance is |c - clamp(c)| - r.
+TEST(GuardedNarrowphase, OurGjkMatchesTheClosedFormOfSpheresApartFromTurnedBoxes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d h(0.05 + 0.15 * std::abs(unit(rng)), 0.05 + 0.15 * std::abs(unit(rng)),
+                            0.05 + 0.15 * std::abs(unit(rng)));
+    const double r = 0.02 + 0.08 * std::abs(unit(rng));
+    const fcl::Boxd box(2.0 * h);
+    const fcl::Sphered sphere(r);
+    fcl::Transform3d Xb = fcl::Transform3d::Identity();
+    Xb.linear() = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized().toRotationMatrix();
+    Xb.translation() = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    const Eigen::Vector3d c_local = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.5;
+    const Eigen::Vector3d nearest_local = c_local.cwiseMax(-h).cwiseMin(h);
+    const double distance = (c_local - nearest_local).norm() - r;
+    if (distance < 0.01) continue;  // apart by at least 1 cm
+    fcl::Transform3d Xs = fcl::Transform3d::Identity();
+    Xs.translation() = Xb * c_local;
+    PairDistance d;
+    d.p_a = Xb * Eigen::Vector3d(-h.x(), h.y(), -h.z());
+    d.p_b = Xs.translation();
+    d.distance_m = (d.p_a - d.p_b).norm();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_TRUE(internal::RefineApart(FclSolid{&box, Xb}, FclSolid{&sphere, Xs}, 1e-9, &d));
+    EXPECT_NEAR(d.distance_m, distance, 1e-7);
+    EXPECT_LT((d.p_a - Xb * nearest_local).norm(), 1e-4);
+    EXPECT_NEAR((d.p_b - Xs.translation()).norm(), r, 1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, 50);
 }
 
 }  // namespace
