@@ -2,6 +2,7 @@
 
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include "planner/cancel.h"
 #include "planner/random_scene.h"
@@ -36,7 +37,11 @@ ClearanceBenchmarkResult RunClearanceBenchmark(const planner::RunSpec& file_spec
 
   ClearanceBenchmarkResult out;
   out.scenes = options.scenes;
-  for (const auto& entry : spec.solvers) out.solvers.push_back({entry.label});
+  for (const auto& entry : spec.solvers) {
+    ClearanceTally tally;
+    tally.label = entry.label;
+    out.solvers.push_back(std::move(tally));
+  }
   std::mt19937_64 rng(options.seed);
   const std::vector<Obstacle> own = spec.scene->obstacles;
   for (int k = 0; k < options.first_scene; ++k) {  // the scenes of the parts before this one

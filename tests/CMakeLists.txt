@@ -12,6 +12,9 @@ add_executable(srsplan_tests ${SRSPLAN_TEST_SOURCES} test_support.cpp plan_fixtu
 set(SRSPLAN_TEST_UNITY_BATCH 8 CACHE STRING "Test files compiled together as one unit (1: each alone)")
 if(SRSPLAN_TEST_UNITY_BATCH GREATER 1)
   set_target_properties(srsplan_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SRSPLAN_TEST_UNITY_BATCH})
+  # The program's replacement operator new and delete (malloc and free) stay in a unit of their own: GCC,
+  # seeing them inlined beside the tests' new-expressions, warned of a mismatched free at each of them.
+  set_source_files_properties(test_support.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 # The scene tests reproduce FCL's faults with plain FCL and use it as an oracle. The physics tests drive
 # the Bullet world through its library (no Bullet type in a test). The constrained planner's (plan_bench,
@@ -24,7 +27,7 @@ srsplan_warnings(srsplan_tests)
 # The test code itself at -O1 in Release (the libraries it tests stay -O3): the tests' own code (fixtures,
 # oracles) is not where their time goes, and -O1 compiles it in less CPU time (docs/running.md).
 target_compile_options(srsplan_tests PRIVATE $<$<CONFIG:Release>:-O1>)
-# Options for the test code only, after the ones above (the sanitized build: -O0 without fuzzer coverage).
+# Options for the test code only, after the ones above (a ;-list; the sanitized build: no fuzzer coverage).
 set(SRSPLAN_TEST_CXX_OPTIONS "" CACHE STRING "Extra compile options of the test code (srsplan_tests) only")
 target_compile_options(srsplan_tests PRIVATE ${SRSPLAN_TEST_CXX_OPTIONS})
 # The report's browser test decodes chromium's screenshots with libpng and keeps them in the build folder.

@@ -87,18 +87,17 @@ TEST(ConstrainedPlanner, SrsPlanAroundTheWallIsValidAtEveryInterpolatedState) {
 }
 
 TEST(ConstrainedPlanner, TheSameSeedGivesTheSamePathBits) {
-  // srs around the wall; newton on the free case (around the wall it costs about 60 s per plan under the
-  // sanitizers, and the property is the same: every random draw comes from the seed).
+  // srs around the wall, simplified. newton on the free case without simplification (around the wall it
+  // costs about 60 s per plan under the sanitizers): there the straight joint line from start to goal holds
+  // the constraint, and simplification would shorten every seed's path to it, so the raw paths, which run
+  // through the planner's random states, are compared, and another seed must give another one.
   const ConstrainedPlanner planner(Iiwa(), &TheWorld().world);
-  const srsplan::testing::PlanCase free_case = srsplan::testing::WallCase(Iiwa(), false);
   const ConstrainedPlanner free_planner(Iiwa(), nullptr);
   for (Projection p : {Projection::kSrs, Projection::kNewton}) {
+    const bool free = p == Projection::kNewton;
     PlanRequest r = Request(p, 2);
-    if (p == Projection::kNewton) {
-      r.start = free_case.start;
-      r.goal = free_case.goal;
-    }
-    const ConstrainedPlanner& which = p == Projection::kNewton ? free_planner : planner;
+    r.simplify = !free;
+    const ConstrainedPlanner& which = free ? free_planner : planner;
     const PlanResult a = which.Plan(r);
     const PlanResult b = which.Plan(r);
     ASSERT_EQ(a.status, PlanStatus::kSolved) << to_string(p) << ": " << a.message;
@@ -106,7 +105,15 @@ TEST(ConstrainedPlanner, TheSameSeedGivesTheSamePathBits) {
     ASSERT_EQ(a.path.size(), b.path.size()) << to_string(p);
     for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]) << to_string(p) << " state " << i;
     EXPECT_EQ(a.projection.calls, b.projection.calls) << to_string(p);
-    EXPECT_GT(a.projection.calls, 10) << to_string(p);  // a search that drew states, not a straight line
+    EXPECT_GT(a.raw_states, 2) << to_string(p);  // the raw path runs through states the planner drew
+    if (free) {
+      r.seed = 3;
+      const PlanResult c = which.Plan(r);
+      ASSERT_EQ(c.status, PlanStatus::kSolved) << c.message;
+      bool differs = c.path.size() != a.path.size();
+      for (std::size_t i = 0; !differs && i < a.path.size(); ++i) differs = c.path[i] != a.path[i];
+      EXPECT_TRUE(differs) << "seeds 2 and 3 gave the same raw newton path";
+    }
   }
 }
 

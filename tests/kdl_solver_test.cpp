@@ -119,11 +119,12 @@ TEST(KdlSolver, ASeedOutsideTheLimitsIsNotASolution) {
   const IkResult result = solver.Solve(ForwardKinematics(Iiwa(), q), q);
   EXPECT_EQ(result.status, IkStatus::kNoCandidateInLimits);
   EXPECT_THAT(result.reason, HasSubstr("outside the joint limits"));
-  // The same target from a seed inside the limits is solved inside them.
+  // The same target from a seed inside the limits: KDL does not reach it there (measured: not solved), and
+  // whatever it returns must not be a "solved" answer outside the limits.
   Eigen::VectorXd inside = q;
   inside[5] = -2.0;
   const IkResult from_inside = solver.Solve(ForwardKinematics(Iiwa(), q), inside);
-  if (from_inside.solved()) EXPECT_TRUE(Iiwa().WithinLimits(from_inside.q));
+  EXPECT_TRUE(!from_inside.solved() || Iiwa().WithinLimits(from_inside.q)) << to_string(from_inside.status);
 }
 
 TEST(KdlSolver, IterationCapGivesNoConvergence) {

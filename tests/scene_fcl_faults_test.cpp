@@ -294,16 +294,23 @@ TEST(GuardedNarrowphase, OurGjkMatchesTheClosedFormOfSpheresApartFromTurnedBoxes
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   int checked = 0;
+  // Every draw in its own statement, so that GCC and clang (the sanitized build) test the same cases.
+  const auto draw3 = [&](double scale) {
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) v[i] = scale * unit(rng);
+    return v;
+  };
   for (int trial = 0; trial < 200; ++trial) {
-    const Eigen::Vector3d h(0.05 + 0.15 * std::abs(unit(rng)), 0.05 + 0.15 * std::abs(unit(rng)),
-                            0.05 + 0.15 * std::abs(unit(rng)));
+    const Eigen::Vector3d h = Eigen::Vector3d::Constant(0.05) + 0.15 * draw3(1.0).cwiseAbs();
     const double r = 0.02 + 0.08 * std::abs(unit(rng));
     const fcl::Boxd box(2.0 * h);
     const fcl::Sphered sphere(r);
     fcl::Transform3d Xb = fcl::Transform3d::Identity();
-    Xb.linear() = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized().toRotationMatrix();
-    Xb.translation() = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-    const Eigen::Vector3d c_local = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 0.5;
+    Eigen::Vector4d q;
+    for (int i = 0; i < 4; ++i) q[i] = unit(rng);
+    Xb.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    Xb.translation() = draw3(1.0);
+    const Eigen::Vector3d c_local = draw3(0.5);
     const Eigen::Vector3d nearest_local = c_local.cwiseMax(-h).cwiseMin(h);
     const double distance = (c_local - nearest_local).norm() - r;
     if (distance < 0.01) continue;  // apart by at least 1 cm

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The fuzz targets (tests/fuzz) built with clang, libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer.
 #   tools/fuzz.sh build                builds them into build-asan/, the sanitized build CI tests in
-#                                      (tools/configure_sanitized.sh: everything instrumented for coverage)
+#                                      (tools/configure_sanitized.sh: the libraries instrumented for coverage)
 #   tools/fuzz.sh test                 builds, then runs their CTest tests (Fuzz.*: SRSPLAN_FUZZ_RUNS inputs
 #                                      each from the seed corpus; FuzzReplay.*: the corpus and regressions)
 #   tools/fuzz.sh campaign TARGET RUNS runs TARGET (scenario, urdf or ik) for RUNS inputs, niced, one process;

@@ -23,8 +23,6 @@ void Append(std::string* out, double v) {
   *out += buf;
 }
 
-nlohmann::json Finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 double Quantile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return Percentile(v, p);
