@@ -14,7 +14,7 @@ using testing::ScopedTempDir;
 
 TEST(BenchPrograms, HelpPrintsTheUsageAndBadArgumentsAreRefused) {
   ScopedTempDir tmp("bench_programs");
-  for (const std::string program : {std::string(SRSPLAN_PHYSICS_BENCHMARK), std::string(SRSPLAN_PLAN_BENCHMARK)
+  for (const std::string& program : {std::string(SRSPLAN_PHYSICS_BENCHMARK), std::string(SRSPLAN_PLAN_BENCHMARK)
 #ifdef SRSPLAN_SCENE_BENCHMARK
                                     , std::string(SRSPLAN_SCENE_BENCHMARK)
 #endif

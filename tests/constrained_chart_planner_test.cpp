@@ -140,7 +140,9 @@ TEST(SrsChartPlanner, AFreeDirectMotionIsThePlanAndEveryStateOfItIsChecked) {
     for (std::size_t i = 0; i < result.path.size(); ++i) {
       const Eigen::Isometry3d X = IiwaDhForwardKinematics(result.path[i]);
       EXPECT_LT((X.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9) << "state " << i;
-      if (i > 0) EXPECT_LE((result.path[i] - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+      if (i > 0) {
+        EXPECT_LE((result.path[i] - result.path[i - 1]).cwiseAbs().maxCoeff(), request.motion_step_rad + 1e-12);
+      }
     }
   }
 }
